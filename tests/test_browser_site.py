@@ -65,13 +65,19 @@ class Offline:
     site: Path
     offsite: list[str] = field(default_factory=list)    # requests for another host (aborted)
     missing: list[str] = field(default_factory=list)    # local requests for files the site lacks
+    typeset: bool = True
 
     def open(self, name: str) -> None:
         self.page.goto((self.site / name).as_uri())
         self._wait_for_mathjax()
 
+    def without_mathjax(self) -> None:
+        """Keep MathJax from loading, for a test that needs no equations: typesetting costs seconds per page."""
+        self.typeset = False
+        self.page.route(lambda url: "/mathjax/" in url, lambda route: route.abort())
+
     def _wait_for_mathjax(self) -> None:
-        if self.uses_mathjax():
+        if self.typeset and self.uses_mathjax():
             self.page.wait_for_function(_MATHJAX_DONE, timeout=30_000)
 
     def uses_mathjax(self) -> bool:
@@ -155,6 +161,7 @@ def test_navigation_links_land_on_the_right_pages(request):
     """Next, previous, contents and a chapter's entry on the landing page, each clicked, land on the right page (every
     page's links are checked in the HTML by test_html.py; here that a click follows them, from disk)."""
     tab = _start(request)
+    tab.without_mathjax()
     chapters = [f"{path.stem}.html" for path in NOTEBOOKS]
     tab.open("index.html")
     tab.screenshot("site_index")
