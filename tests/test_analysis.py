@@ -1,5 +1,6 @@
 """Modes (participation-factor naming, kinds and properties), frequency responses and output spectra."""
 
+import itertools
 import math
 from collections import Counter
 
@@ -147,6 +148,50 @@ def test_a_stiff_orifice_still_names_the_bogie_mode_bogie(c_rz):
     assert bogie.label == "bogie" and bogie.owner == "z_b" and bogie.participation["z_b"] > 0.8
     assert 7.0 < bogie.natural_hz < 9.0
     _check_naming(MK3.replace(c_rz=c_rz))
+
+
+def _best_total_share(found, owners_states):
+    """The largest Σ demand·share over every assignment of the modes to owners that fits the owners' state counts
+    (a pair takes two states of one owner), by enumeration: the independent check of the integer program."""
+    owners = list(owners_states)
+    demand = [2 if m.kind == "oscillatory" else 1 for m in found]
+    best = -1.0
+    for choice in itertools.product(range(len(owners)), repeat=len(found)):
+        used = Counter()
+        for d, o in zip(demand, choice):
+            used[o] += d
+        if all(used[o] <= owners_states[owners[o]] for o in used):
+            best = max(best, sum(d * m.participation[owners[o]] for d, m, o in zip(demand, found, choice)))
+    return best
+
+
+@pytest.mark.parametrize("c_sky, actuator_hz", [(300e3, 5.0), (180e3, 1.0), (150e3, 5.0), (300e3, None)])
+def test_closed_loop_modes_take_the_assignment_of_largest_total_share(c_sky, actuator_hz):
+    """Strongly mixed closed loops: the greedy rule (strongest claim first) once put the 07 panel's 'body mode' on a
+    2.4 Hz filter-actuator mode with 4 % of the body in it (at 300 kN·s/m, 5 Hz). The names must be the assignment
+    with the largest total participation, checked by enumerating every assignment."""
+    loop = close_loop(quarter_car(MK3), Skyhook(c_sky, 0.1, 0.7, actuator_hz=actuator_hz))
+    found = modes(loop)
+    states = Counter(loop.owners)
+    demand = [2 if m.kind == "oscillatory" else 1 for m in found]
+    got = sum(d * m.participation[m.owner] for d, m in zip(demand, found))
+    # the optimum is unique up to round-off of the shares (sums of a few numbers below 1)
+    assert got == pytest.approx(_best_total_share(found, states), abs=1e-9)
+    for m in found:
+        assert sum(n.owner == m.owner for n in found) <= states[m.owner]
+        # a mode named after an owner with under half of its largest share says where it mostly lives
+        largest = max(m.participation, key=m.participation.get)
+        if m.participation[m.owner] < 0.5 * m.participation[largest]:
+            assert m.mostly == loop.label(largest) and f"lives mostly in the {m.mostly}" in str(m)
+        else:
+            assert m.mostly is None and "mostly" not in str(m)
+
+
+def test_the_07_panel_s_body_mode_at_its_highest_gain_is_the_body_s():
+    loop = close_loop(quarter_car(MK3), Skyhook(300e3, 0.1, 0.7, actuator_hz=5.0))
+    body = [m for m in modes(loop) if m.owner == "z_v" and m.oscillatory]
+    assert len(body) == 1 and body[0].participation["z_v"] > 0.4
+    assert body[0].participation["z_v"] == max(m.participation["z_v"] for m in modes(loop))
 
 
 def test_body_bounce_near_series_stiffness_estimate():

@@ -5,9 +5,12 @@ displacement in m beside a velocity in m/s) and misnames modes when two coordina
 each eigenvalue λᵢ gets the *participation factor* of every state k, pₖᵢ = |vₖᵢ wᵢₖ| / Σₖ |vₖᵢ wᵢₖ| (v right,
 w left eigenvectors, W = V⁻¹; Pérez-Arriaga, Verghese & Schweppe 1982), which does not depend on how the states
 are scaled and sums to 1; summed over the states of one owner (a body's displacement and velocity, a node, a
-controller's states) it says how much of the mode lives there. Modes are then assigned to owners, strongest
-participation first, each owner taking at most as many eigenvalues as it has states — so that for the passive
-vehicle every coordinate's mode appears exactly once.
+controller's states) it says how much of the mode lives there. Eigenvalues are then assigned to owners, each owner
+taking at most as many eigenvalues as it has states, by the assignment with the largest total participation (a linear
+assignment of eigenvalues to the owners' states, solved exactly by ``scipy.optimize.linear_sum_assignment``) — so
+that for the passive vehicle every coordinate's mode appears exactly once, and in a strongly mixed closed loop no
+mode is pushed onto an owner it hardly lives in because a stronger claim took the owner it does live in. A complex
+pair whose two eigenvalues land on two owners is named after the one it participates in more.
 """
 
 from __future__ import annotations
@@ -18,6 +21,7 @@ from collections.abc import Mapping
 from types import MappingProxyType
 
 import numpy as np
+from scipy import optimize
 
 from . import _checks
 from .model import LinearModel
@@ -42,13 +46,16 @@ class Mode:
     |λ|/2π its corner frequency) or ``"rigid"`` (λ = 0: a rigid translation with the rail, an integrator, not a
     vibration). ``damping``, ``damped_hz`` and ``time_constant`` are ``None`` where they do not apply — never NaN.
     ``owner`` is where the mode lives (see the module docstring), ``label`` its description, ``participation``
-    the share of each owner (summing to 1)."""
+    the share of each owner (summing to 1); ``mostly`` the label of the owner with the largest share when the mode's
+    own owner has under half of that (a strongly mixed mode, named after an owner it shares: ``describe`` says so),
+    else ``None``."""
 
     eigenvalue: complex
     kind: str
     owner: str
     label: str
     participation: Mapping[str, float]
+    mostly: str | None = None
 
     @property
     def natural_hz(self) -> float:
@@ -84,14 +91,19 @@ class Mode:
         """One line: what the mode is, in words and numbers (fixed precision)."""
         if self.kind == "rigid":
             return f"{self.label}: rigid translation with the rail (eigenvalue 0, an integrator)"
+        mixed = "" if self.mostly is None else f"; lives mostly in the {self.mostly} ({self._largest:.0%})"
         if self.kind == "real":
             tau = self.time_constant
             growth = "decays" if tau > 0 else "GROWS"
             span = f"{abs(tau):.2f} s" if abs(tau) >= 1.0 else f"{1e3 * abs(tau):.1f} ms"
             return (f"{self.label}: real pole, {growth} with time constant {span} "
-                    f"(corner frequency {self.natural_hz:.3f} Hz)")
+                    f"(corner frequency {self.natural_hz:.3f} Hz){mixed}")
         growth = "" if self.damping > 0 else " (GROWS)"
-        return f"{self.label}: oscillatory, {self.natural_hz:.3f} Hz, damping ratio {self.damping:.3f}{growth}"
+        return f"{self.label}: oscillatory, {self.natural_hz:.3f} Hz, damping ratio {self.damping:.3f}{growth}{mixed}"
+
+    @property
+    def _largest(self) -> float:
+        return max(self.participation.values())
 
     def __str__(self) -> str:
         return self.describe()
@@ -99,6 +111,28 @@ class Mode:
 
 def _owners(model: LinearModel) -> list[str]:
     return list(dict.fromkeys(model.owners))
+
+
+def _assign(share: np.ndarray, demand: np.ndarray, capacity: np.ndarray) -> np.ndarray:
+    """The owner of each entry (column of ``share``, owners x entries): the assignment with the largest total
+    Σ demand · share, each owner holding entries of at most ``capacity`` states in all (a pair takes two states of one
+    owner). A small integer program, solved exactly (HiGHS). An owner may hold more only at a cost above any gain in
+    share (a pair among owners of one state each: then it goes where it lives most)."""
+    n_owners, n_entries = share.shape
+    most = share.argmax(axis=0)
+    if np.all(np.bincount(most, weights=demand, minlength=n_owners) <= capacity):
+        return most                                            # each entry where it lives most, and it fits
+    x = n_owners * n_entries                                   # x[e, o] at e * n_owners + o, then one overflow per owner
+    cost = np.concatenate([-(share * demand).T.ravel(), np.full(n_owners, demand.sum() + 1.0)])
+    one_owner = np.hstack([np.kron(np.eye(n_entries), np.ones(n_owners)), np.zeros((n_entries, n_owners))])
+    room = np.hstack([np.kron(demand, np.eye(n_owners)), -np.eye(n_owners)])
+    result = optimize.milp(cost, integrality=np.r_[np.ones(x), np.zeros(n_owners)],
+                           bounds=optimize.Bounds(0.0, np.r_[np.ones(x), np.full(n_owners, np.inf)]),
+                           constraints=[optimize.LinearConstraint(one_owner, 1.0, 1.0),
+                                        optimize.LinearConstraint(room, -np.inf, capacity)])
+    if not result.success:                                     # always feasible (overflow); a solver failure
+        raise RuntimeError(f"assigning modes to owners failed: {result.message}")
+    return result.x[:x].reshape(n_entries, n_owners).argmax(axis=1)
 
 
 def modes(model: LinearModel) -> list[Mode]:
@@ -130,18 +164,11 @@ def modes(model: LinearModel) -> list[Mode]:
     owners = _owners(model)
     member = np.array([[model.owners[k] == o for k in range(n)] for o in owners], dtype=float)
     by_owner = member @ share                             # owner x eigenvalue
-    capacity = {o: model.owners.count(o) for o in owners}
     # one entry per real eigenvalue or conjugate pair (LAPACK returns exact pairs: keep the member with Im > 0)
     entries = [i for i, lam in enumerate(values) if lam.imag >= 0]
-    demand = {i: 2 if values[i].imag > 0 else 1 for i in entries}
-    assigned: dict[int, str] = {}
-    # pairs first (each needs two states of one owner), strongest participation first; an entry that finds no owner
-    # with room left (a pair spread over one-state owners) goes where it participates most
-    for i in sorted(entries, key=lambda i: (-demand[i], -by_owner[:, i].max())):
-        ranked = sorted(owners, key=lambda o: -by_owner[owners.index(o), i])
-        owner = next((o for o in ranked if capacity[o] >= demand[i]), ranked[0])
-        capacity[owner] -= demand[i]
-        assigned[i] = owner
+    demand = np.array([2.0 if values[i].imag > 0 else 1.0 for i in entries])
+    capacity = np.array([model.owners.count(o) for o in owners], dtype=float)
+    assigned = {i: owners[o] for i, o in zip(entries, _assign(by_owner[:, entries], demand, capacity))}
     # a rigid mode per track state at most (the derivation says how many rails the model stands on): an eigenvalue
     # that is merely small beside a very stiff one stays a mode
     small = sorted((i for i in entries if abs(values[i]) <= _RIGID * scale), key=lambda i: abs(values[i]))
@@ -156,7 +183,9 @@ def modes(model: LinearModel) -> list[Mode]:
         else:
             kind, lam = "real", complex(lam.real, 0.0)
         owner = assigned[i]
-        found.append(Mode(eigenvalue=lam, kind=kind, owner=owner, label=model.label(owner),
+        best = owners[int(by_owner[:, i].argmax())]
+        mostly = model.label(best) if by_owner[owners.index(owner), i] < 0.5 * by_owner[:, i].max() else None
+        found.append(Mode(eigenvalue=lam, kind=kind, owner=owner, label=model.label(owner), mostly=mostly,
                           participation=MappingProxyType({o: float(by_owner[j, i]) for j, o in enumerate(owners)})))
     return sorted(found, key=lambda m: (m.kind != "rigid", m.natural_hz))
 
