@@ -30,7 +30,7 @@ def _pct_g(acc: object) -> np.ndarray:
 
 
 def _legend_outside(ax: plt.Axes) -> None:
-    ax.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.01, 0.5))
+    ax.legend(fontsize=8, loc="center left", bbox_to_anchor=(1.01, 0.5))
 
 
 def plot_fronts(bounds: Sequence[BoundFront], skyhooks: Sequence[SkyhookFront],
@@ -125,7 +125,7 @@ def plot_recovery(rows: Sequence[RecoveryRow], skyhook_acc: float) -> Figure:
     left.set_xlabel(r"fictitious actuator-noise intensity [N²·s] (leftmost: none)")
     left.set_ylabel(r"r.m.s. body acceleration $\ddot z_v$ [%g]")
     left.set_title("What recovery costs")
-    left.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=2)
+    left.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=2)
     right.semilogx(x, [r.margins.gain_up_db for r in rows], "o-", zorder=3, label="upward gain margin")
     right.set_xlabel(r"fictitious actuator-noise intensity [N²·s] (leftmost: none)")
     right.set_ylabel("upward gain margin [dB]")
@@ -136,6 +136,6 @@ def plot_recovery(rows: Sequence[RecoveryRow], skyhook_acc: float) -> Figure:
     cases.grid(False)
     right.set_title("What it buys")
     handles = right.get_legend_handles_labels()[0] + cases.get_legend_handles_labels()[0]
-    right.legend(handles, [h.get_label() for h in handles], fontsize=7, loc="upper center",
+    right.legend(handles, [h.get_label() for h in handles], fontsize=8, loc="upper center",
                  bbox_to_anchor=(0.5, -0.2), ncol=2)
     return fig

@@ -127,8 +127,9 @@ def plot_gradient_entry(runs: dict[str, Response]) -> Figure:
         ax_pitch.plot(run.t, 1e3 * run["th_c"], ls=ls, color="k", lw=1.2, label=label)
     ax_defl.set_ylabel(r"secondary deflection $z_c \pm l\theta - z_b$ [mm]")
     ax_pitch.set_ylabel(r"body pitch angle $\theta$ [mrad]")
-    ax_defl.legend(fontsize=7, loc="lower right", ncol=2)
-    ax_pitch.legend(fontsize=8, loc="lower right")
+    # six entries: below the axes, off the curves
+    ax_defl.legend(fontsize=8, loc="upper left", bbox_to_anchor=(0.0, -0.16), ncol=3, frameon=False)
+    ax_pitch.legend(fontsize=8, loc="upper left", bbox_to_anchor=(0.0, -0.16), ncol=3, frameon=False)
     for ax in (ax_defl, ax_pitch):
         ax.set_xlabel("time since the leading wheelset entered the gradient $t$ [s]")
     return fig
@@ -143,9 +144,9 @@ def plot_pade_lesson(lessons: tuple[PadeLesson, ...], output: str) -> Figure:
     for row, colour in zip(first.orders, plt.cm.plasma(np.linspace(0.1, 0.85, len(first.orders)))):
         ax_psd.semilogy(first.f_hz, row.psd[output], color=colour, lw=0.9, label=f"Padé order {row.order}")
     ax_psd.set_xlabel("frequency $f$ [Hz]")
-    ax_psd.set_ylabel(f"PSD of the {output.split('_')[1]} floor acceleration [(m/s²)²/Hz]")
+    ax_psd.set_ylabel(f"PSD of the {output.split('_')[1]} floor acceleration " + r"$S_{\ddot z}$ [(m/s²)²/Hz]")
     ax_psd.set_title(f"exact delays against Padé delays, V = {first.speed:.0f} m/s", fontsize=10)
-    ax_psd.legend(fontsize=7, loc="upper left", bbox_to_anchor=(0.0, -0.15), ncol=4, frameon=False)
+    ax_psd.legend(fontsize=8, loc="upper left", bbox_to_anchor=(0.0, -0.15), ncol=3, frameon=False)
     for lesson, marker in zip(lessons, ("o", "s", "^")):
         orders = [row.order for row in lesson.orders]
         errors = [100 * (row.rms[output] / lesson.rms[output] - 1) for row in lesson.orders]

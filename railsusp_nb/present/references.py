@@ -40,6 +40,8 @@ REFERENCES = MappingProxyType({
     "iso2631_4": "ISO 2631-4:2001. *Mechanical vibration and shock — Evaluation of human exposure to whole-body "
                  "vibration — Part 4: Guidelines for the evaluation of the effects of vibration and rotational "
                  "motion on passenger and crew comfort in fixed-guideway transport systems*. ISO, Geneva.",
+    "bs6841": "BS 6841:1987. *Guide to measurement and evaluation of human exposure to whole-body mechanical "
+              "vibration and repeated shock*. British Standards Institution, London.",
     "iso8041": "ISO 8041-1:2017. *Human response to vibration — Measuring instrumentation — Part 1: General "
                "purpose vibration meters*. ISO, Geneva.",
     "sperling1956": "Sperling, E. and Betzhold, C. (1956). Beitrag zur Beurteilung des Fahrkomforts in "

@@ -397,7 +397,8 @@ class SkyhookPanel(_Panel):
         ax_grad.set_ylabel("secondary deflection\n$z_v - z_b$ [mm]")
         ax_grad.set_title(f"entering a {100 * point.gradient:g} % gradient at {track.speed:g} m/s "
                           f"(vertical acceleration ≤ {point.accel_limit:g} m/s²)", fontsize=9)
-        ax_psd.legend(loc="lower left", fontsize=9)       # below the curves: the PSD falls off only above 10 Hz
+        # one key for the three plots, below them: inside any one axes some design's curves would run under it
+        figure.legend(handles=ax_psd.get_lines(), loc="outside lower center", ncol=3, fontsize=9, frameon=False)
         self.c_sky = gain_slider(c_sky / 1e3)
         self.fc = cutoff_slider(0.1 if fc is None else fc)
         self.zeta = damping_slider(zeta)
