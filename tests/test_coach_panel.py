@@ -5,6 +5,7 @@ import re
 
 import numpy as np
 import pytest
+from ipywidgets import FloatLogSlider
 
 import railsusp_nb as rs
 from railsusp_nb.present.coach_widgets import CoachPanel, pitch_gain_slider, speed_slider
@@ -70,6 +71,33 @@ def test_an_unstable_design_is_said_in_one_line_and_the_panel_recovers(panel):
     panel.fc.value = 0.1
     panel.c_bounce.value = 30.0
     assert panel.error is None and panel.status.value == "" and panel.active is not None
+
+
+def _ends(slider) -> tuple[float, float]:
+    """A slider's range in its value's unit (a log slider's min and max are exponents)."""
+    log = isinstance(slider, FloatLogSlider)
+    return (10 ** slider.min, 10 ** slider.max) if log else (slider.min, slider.max)
+
+
+def test_every_slider_of_the_coach_panel_works_at_both_ends(panel):
+    """Each slider to its minimum and its maximum, the others where they are: the readout is the ride quality of the
+    design the sliders show at their speed, or the plain instability line — never another error."""
+    for slider in (panel.speed, panel.c_bounce, panel.c_pitch, panel.fc):
+        start = slider.value
+        for value in _ends(slider):
+            slider.value = value
+            what = f"{slider.description} = {value}"
+            try:
+                expected = rs.ride_quality(rs.MK3_COACH, panel.controller, panel.current_track)
+            except rs.NotStableError:
+                assert panel.error is not None and panel.error.startswith("unstable:"), (what, panel.error)
+                continue
+            assert panel.error is None, (what, panel.error)
+            active = _numbers(panel.readout.value)[1::2]
+            assert active[:3] == pytest.approx([expected.acc_centre_pct_g, expected.acc_front_pct_g,
+                                                expected.acc_rear_pct_g], abs=5e-4), what
+        slider.value = start
+    assert panel.error is None
 
 
 def test_a_static_copy_is_a_panel_of_its_own():
