@@ -19,6 +19,7 @@ from ..core.ride import RideQuality, gradient_grid
 from ..core.robustness import RecoveryRow
 from ..core.track import RandomTrack, gradient_velocity
 from ..core.units import G_STANDARD
+from .figure_marks import acc_label
 
 __all__ = ["plot_fronts", "plot_force", "plot_gradient_catch", "plot_noise_sweep", "plot_recovery"]
 
@@ -53,7 +54,7 @@ def plot_fronts(bounds: Sequence[BoundFront], skyhooks: Sequence[SkyhookFront],
     lowest = min(np.nanmin(front.acc) for front in bounds)
     ax.set_ylim(0.8 * _pct_g(lowest), 2.0 * max(ride.acc_pct_g for _, ride in references))
     ax.set_xlabel(r"r.m.s. secondary deflection $z_v - z_b$ (bound: its budget) [mm]")
-    ax.set_ylabel(r"r.m.s. body acceleration $\ddot z_v$ [%g]")
+    ax.set_ylabel(acc_label())
     ax.set_title("The H2 bound and the skyhook families on the random track")
     ax.grid(True, which="both", alpha=0.3)
     _legend_outside(ax)
@@ -107,7 +108,7 @@ def plot_noise_sweep(nominal: SensorNoise, sweep: NoiseSweep, skyhook_noisy: Seq
     ax.axhline(_pct_g(skyhook_acc), color="0.5", lw=1, label="skyhook, noise-free accelerometer")
     ax.axvline(nominal.acc_ug, color="0.7", ls=":", label="nominal sensors")
     ax.set_xlabel(r"accelerometer noise density [µg/$\sqrt{\mathrm{Hz}}$] (deflection sensor scaled alike)")
-    ax.set_ylabel(r"r.m.s. body acceleration $\ddot z_v$ [%g]")
+    ax.set_ylabel(acc_label())
     ax.set_title("LQG with real sensors, between skyhook and the bound")
     _legend_outside(ax)
     return fig
@@ -123,7 +124,7 @@ def plot_recovery(rows: Sequence[RecoveryRow], skyhook_acc: float) -> Figure:
     left.semilogx(x, [r.worst_acc_pct_g for r in rows], "s--", zorder=3, label="worst stable case, ±20 % $m_b$, $k_{sz}$")
     left.axhline(_pct_g(skyhook_acc), color="0.5", label="skyhook 30 kN·s/m")
     left.set_xlabel(r"fictitious actuator-noise intensity [N²·s] (leftmost: none)")
-    left.set_ylabel(r"r.m.s. body acceleration $\ddot z_v$ [%g]")
+    left.set_ylabel(acc_label())
     left.set_title("What recovery costs")
     left.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=2)
     right.semilogx(x, [r.margins.gain_up_db for r in rows], "o-", zorder=3, label="upward gain margin")

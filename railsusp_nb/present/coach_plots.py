@@ -18,6 +18,7 @@ from ..core.response import Response
 from ..core.track import RandomTrack
 from ..core.units import G_STANDARD
 from ..core.wheelbase import geometric_filters
+from .figure_marks import acc_label
 
 __all__ = ["POSITION_COLOURS", "plot_geometric_filters", "plot_end_spectra", "plot_speed_sweep", "plot_gain_map",
            "plot_gradient_entry", "plot_pade_lesson"]
@@ -86,7 +87,7 @@ def plot_speed_sweep(speeds: np.ndarray, rides: dict[str, dict[str, list]], ax: 
             ax.plot(speeds, 100 * np.asarray(values) / G_STANDARD, ls=ls, color=POSITION_COLOURS[position], lw=1.3,
                     label=f"{position}, {design}")
     ax.set_xlabel("speed $V$ [m/s]")
-    ax.set_ylabel(r"r.m.s. floor acceleration $\ddot z$ [%g]")
+    ax.set_ylabel(acc_label("r.m.s. floor acceleration", symbol=r"\ddot z"))
     return ax
 
 
@@ -98,7 +99,7 @@ def plot_gain_map(c_bounce: np.ndarray, c_pitch: np.ndarray, worst: np.ndarray, 
     fig, ax = plt.subplots(figsize=(7.6, 5.4))
     X, Y = np.meshgrid(c_bounce / 1e3, c_pitch / 1e6)
     filled = ax.contourf(X, Y, 100 * worst / G_STANDARD, levels=14, cmap="viridis")
-    fig.colorbar(filled, ax=ax, label=r"worst r.m.s. floor acceleration, front or rear [%g]")
+    fig.colorbar(filled, ax=ax, label=acc_label("worst r.m.s. floor acceleration, front or rear", symbol=r"\ddot z"))
     ax.contourf(X, Y, (~feasible).astype(float), levels=[0.5, 1.5], colors="none", hatches=["///"])
     ax.contour(X, Y, feasible.astype(float), levels=[0.5], colors="w", linewidths=1.2)
     ax.add_patch(Rectangle((0, 0), 0, 0, facecolor="none", edgecolor="k", hatch="///",

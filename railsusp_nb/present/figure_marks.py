@@ -17,8 +17,9 @@ from matplotlib.ticker import FixedLocator, FuncFormatter, NullFormatter
 from ..core.units import G_STANDARD
 from ..paper.printed import PAPER_GAINS, PAPER_OPERATING_POINT
 
-__all__ = ["PASSIVE_STYLE", "PAPER_STYLE", "acc_label", "percent_g", "plain_log_axis", "mark_paper_gains",
-           "mark_passive", "mark_paper_design", "paper_design_label", "shade_unstable"]
+__all__ = ["PASSIVE_STYLE", "PAPER_STYLE", "PAPER_CHOICE_STYLE", "acc_label", "percent_g", "plain_log_axis",
+           "mark_paper_gains", "mark_paper_choice", "mark_passive", "mark_paper_design", "paper_design_label",
+           "shade_unstable"]
 
 #: The passive vehicle: a black square (a point) or a dotted black line (a level), above the curves.
 PASSIVE_STYLE = {"color": "k", "zorder": 6}
@@ -26,10 +27,12 @@ PASSIVE_STYLE = {"color": "k", "zorder": 6}
 PAPER_STYLE = {"marker": "*", "color": "C3", "mec": "k", "ms": 14, "zorder": 8, "ls": "none"}
 
 
-def acc_label(what: str = "r.m.s. body acceleration", weighting: str | None = None) -> str:
-    """The label of an axis of body acceleration in %g: words, symbol, unit (``weighting`` e.g. ``"Wb"``)."""
+def acc_label(what: str = "r.m.s. body acceleration", weighting: str | None = None,
+              symbol: str = r"\ddot z_v") -> str:
+    """The label of an axis of acceleration in %g: words, symbol (TeX, e.g. ``r"\\ddot z"`` for a coach's floor),
+    unit (``weighting`` e.g. ``"Wb"``)."""
     prefix = "" if weighting is None else f"${weighting[0]}_{{{weighting[1:]}}}$-weighted "
-    return f"{prefix}{what} $\\ddot z_v$ [%g]"
+    return f"{prefix}{what} ${symbol}$ [%g]"
 
 
 def percent_g(acc: object) -> np.ndarray:
@@ -51,6 +54,16 @@ def mark_paper_gains(ax: Axes, label: bool = True) -> None:
     for k, c in enumerate(gains):
         text = f"the paper's gains ({', '.join(f'{g:g}' for g in gains)} kN·s/m)" if label and k == 0 else None
         ax.axvline(c, color="0.72", lw=0.9, zorder=0.5, label=text)
+
+
+#: The paper's chosen gain (30 kN·s/m): a dotted grey vertical line, behind the data.
+PAPER_CHOICE_STYLE = {"color": "0.45", "ls": ":", "lw": 1.0, "zorder": 0.5}
+
+
+def mark_paper_choice(ax: Axes, c_kNs: float | None = None, label: str | None = None) -> None:
+    """The paper's chosen gain on an axis of c_sky in kN·s/m: ``c_kNs``, by default its operating point's."""
+    c = PAPER_OPERATING_POINT.best_c_sky / 1e3 if c_kNs is None else c_kNs
+    ax.axvline(c, label=label, **PAPER_CHOICE_STYLE)
 
 
 def mark_passive(ax: Axes, y: float, x: float | None = None, label: str | None = "passive") -> None:

@@ -15,11 +15,12 @@ from matplotlib.figure import Figure
 
 from ..core.ride import RideQuality
 from ..paper import Drift, GainOptimum, OpenLoopRide, PaperRow
+from .figure_marks import acc_label, mark_paper_choice
 
 __all__ = ["draw_printed_eq1_drift", "draw_table3_against_gain", "draw_gain_optimum"]
 
 #: The three r.m.s. of Tables 2-3: attribute of RideQuality / PaperRow and its axis label.
-_COLUMNS = (("acc_pct_g", r"r.m.s. body acceleration $\ddot z_v$ [%g]"),
+_COLUMNS = (("acc_pct_g", acc_label()),
             ("defl_mm", r"r.m.s. secondary deflection $z_v - z_b$ [mm]"),
             ("force_kN", r"r.m.s. actuator force $f_{act}$ [kN]"))
 _GAIN_LABEL = r"skyhook gain $c_{sky}$ [kN·s/m]"
@@ -121,7 +122,7 @@ def draw_gain_optimum(gains: np.ndarray, rides: Sequence[RideQuality], best_acc:
     ax_d.set_ylabel(_COLUMNS[1][1])
     ax_d.set_xlabel(_GAIN_LABEL)
     for ax in (ax_a, ax_d):
-        ax.axvline(paper_gain / 1e3, color="0.4", ls=":")
+        mark_paper_choice(ax, paper_gain / 1e3)
         ax.axvline(best_acc.limit / 1e3, color="k", lw=0.8)
     ax_a.text(paper_gain / 1e3 * 1.06, 0.05, f"paper's choice\n{paper_gain / 1e3:.0f} kN·s/m", fontsize=8,
               color="0.3", transform=ax_a.get_xaxis_transform())

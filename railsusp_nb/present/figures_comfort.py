@@ -17,7 +17,7 @@ from ..core.comfort import ISO_2631_1_TABLE_3, ISO_8041_AT_100_RAD_S, WEIGHTINGS
     weighting_gain
 from ..core.sweep import SweepResult
 from ..core.tradeoff import DesignPoint
-from .figure_marks import acc_label, plain_log_axis
+from .figure_marks import PAPER_CHOICE_STYLE, acc_label, mark_paper_choice, plain_log_axis
 
 __all__ = ["plot_weightings", "plot_actuator_loss", "plot_best_gain_per_bandwidth", "plot_continuous_comfort"]
 
@@ -109,13 +109,13 @@ def plot_best_gain_per_bandwidth(grid: np.ndarray, curves: Mapping[float | None,
     ax_t.axhline(1e3 * budget, color="0.3", ls="--", lw=1.0)
     for ax in (ax_a, ax_t):
         ax.set_xlabel("skyhook gain $c_{sky}$ [kN·s/m]")
-        ax.axvline(paper_gain / 1e3, color="0.6", ls=":", lw=0.9)
+        mark_paper_choice(ax, paper_gain / 1e3)
     ax_a.set_ylabel(acc_label(weighting="Wb"))
     ax_a.set_title("comfort", fontsize=10)
     ax_t.set_ylabel(f"worst excursion: gradient peak\n+ {sigmas:g}σ random deflection [mm]")
     ax_t.set_title("travel", fontsize=10)
     marks = [Line2D([], [], color="0.3", marker="o", ls="none", label="best gain by the criterion"),
-             Line2D([], [], color="0.6", ls=":", label=f"the paper's {paper_gain / 1e3:g} kN·s/m"),
+             Line2D([], [], **PAPER_CHOICE_STYLE, label=f"the paper's {paper_gain / 1e3:g} kN·s/m"),
              Line2D([], [], color="0.3", ls="--", label="the budget: the passive vehicle's worst excursion")]
     handles, labels = ax_a.get_legend_handles_labels()
     fig.legend(handles + marks, labels + [m.get_label() for m in marks], loc="outside lower center", ncols=4,
