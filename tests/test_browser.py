@@ -3,7 +3,7 @@
 ipywidgets swallows callback errors when notebooks run headless (nbval, the build), and tests/test_widgets.py calls
 the callbacks directly; only a browser shows that a slider moved with the keyboard or the mouse reaches the kernel,
 that the readout the person sees follows it, and where an error lands on the page. For each panel of notebooks 04,
-05 and 07 this test builds a small notebook of what the panel needs — the chapter's cells tagged ``panel-setup``
+05, 07 and 08 this test builds a small notebook of what the panel needs — the chapter's cells tagged ``panel-setup``
 and its panel cell, tagged ``panel`` — in a temporary folder (the chapters themselves execute once per test run, under
 nbval), opens it in JupyterLab and runs it from the menu. Then, for **every slider**, it drives the slider to its
 maximum (End), its minimum (Home) and points between (a step up from the minimum with PageUp, and a click on the
@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import contextlib
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -63,19 +64,49 @@ C_SKY = Control("skyhook gain c_sky [kN·s/m]", "c_sky", decimals=1)
 F_C = Control("filter cut-off f_c [Hz]", "f_c", log=True)
 ZETA = Control("filter damping ratio ζ", "zeta", decimals=2)
 F_A = Control("actuator bandwidth f_a [Hz]", "f_a", log=True)
+SPEED = Control("speed V [m/s]", "speed", decimals=0)
+C_BOUNCE = Control("bounce gain c_bounce [kN·s/m]", "c_bounce", decimals=1)
+C_PITCH = Control("pitch gain c_pitch [MN·m·s/rad]", "c_pitch", decimals=2)
 IDEAL = "ideal law (no filter)"
+TRACK = rs.RandomTrack(A_r=2.5e-7, speed=31.0)
+#: readout row -> (ride-quality attribute, decimals printed); a row is found by its start
+ROWS = {"r.m.s. body acceleration": ("acc_pct_g", 3), "r.m.s. deflection [mm]": ("defl_mm", 2),
+        "r.m.s. actuator force [kN]": ("force_kN", 3)}
+COACH_ROWS = {f"r.m.s. acceleration, {position} [%g]": (f"acc_{position}_pct_g", 3)
+              for position in ("centre", "front", "rear")} | {
+    f"r.m.s. deflection, {end} [mm]": (f"defl_{end}_mm", 2) for end in ("front", "rear")} | {
+    f"r.m.s. actuator force, {end} [kN]": (f"force_{end}_kN", 3) for end in ("front", "rear")}
+
+
+def quarter_car_ride(values: dict[str, float], ideal: bool, weighting: str | None):
+    """The quarter car's ride quality for the design the skyhook sliders show (ζ of the trade-off panel is its
+    sweep's, the default 0.7); ``NotStableError`` if its loop is unstable."""
+    design = rs.Skyhook(1e3 * values["c_sky"], None if ideal else values["f_c"], values.get("zeta", 0.7),
+                        actuator_hz=values.get("f_a"))
+    rs.close_loop(rs.quarter_car(rs.MK3), design)
+    return rs.ride_quality(rs.MK3, design, TRACK, weighting)
+
+
+def coach_ride(values: dict[str, float], ideal: bool, weighting: str | None):
+    """The MK III coach's ride quality for the modal skyhook the coach sliders show (ζ 0.7, the chapter's), at the
+    speed of its slider on the paper's roughness."""
+    design = rs.ModalSkyhook(1e3 * values["c_bounce"], 1e6 * values["c_pitch"], fc=values["f_c"], zeta=0.7)
+    return rs.ride_quality(rs.MK3_COACH, design, rs.RandomTrack(TRACK.A_r, values["speed"]))
 
 
 @dataclass(frozen=True)
 class PanelCase:
-    """A chapter's panel as the test drives it: its notebook, its controls, and how the design maps to the readout
-    (the track is the paper's; ζ of the trade-off panel is its sweep's, the default 0.7)."""
+    """A chapter's panel as the test drives it: its notebook, its controls (the first one finds the panel on the
+    page), and how the sliders' values map to the readout's rows (``ride``: values, ideal law, weighting -> the
+    ride quality, or ``NotStableError``)."""
 
     notebook: str
     controls: tuple[Control, ...]
     toggle: bool
     passive_column: bool
     weighting: str | None = None
+    ride: Callable[[dict[str, float], bool, str | None], object] = quarter_car_ride
+    rows: dict = field(default_factory=lambda: ROWS)
 
     @property
     def short(self) -> str:
@@ -87,11 +118,9 @@ CASES = (
     PanelCase("05_tradeoff.ipynb", (C_SKY, F_C), toggle=False, passive_column=False),
     PanelCase("07_comfort_and_actuator.ipynb", (C_SKY, F_C, ZETA, F_A), toggle=True, passive_column=True,
               weighting="Wb"),
+    PanelCase("08_whole_coach.ipynb", (SPEED, C_BOUNCE, C_PITCH, F_C), toggle=False, passive_column=True,
+              ride=coach_ride, rows=COACH_ROWS),
 )
-TRACK = rs.RandomTrack(A_r=2.5e-7, speed=31.0)
-#: readout row -> (RideQuality attribute, decimals printed); the acceleration row is found by its start
-ROWS = {"r.m.s. body acceleration": ("acc_pct_g", 3), "r.m.s. deflection [mm]": ("defl_mm", 2),
-        "r.m.s. actuator force [kN]": ("force_kN", 3)}
 
 
 def panel_notebook(chapter: Path, folder: Path) -> str:
@@ -113,20 +142,13 @@ def panel_notebook(chapter: Path, folder: Path) -> str:
 # What the page must show
 
 
-def design_of(case: PanelCase, values: dict[str, float], ideal: bool) -> rs.Skyhook:
-    return rs.Skyhook(1e3 * values["c_sky"], None if ideal else values["f_c"], values.get("zeta", 0.7),
-                      actuator_hz=values.get("f_a"))
-
-
 def problems_of(output, case: PanelCase, values: dict[str, float], ideal: bool) -> list[str]:
     """What on the page disagrees with the design the sliders show (empty: all agrees)."""
     problems = []
     table, status = readout_table(output), readout_text(output)
     column = 1 if case.passive_column else 0
-    design = design_of(case, values, ideal)
     try:
-        rs.close_loop(rs.quarter_car(rs.MK3), design)
-        expected = rs.ride_quality(rs.MK3, design, TRACK, case.weighting)
+        expected = case.ride(values, ideal, case.weighting)
     except rs.NotStableError:
         expected = None
     if expected is None:
@@ -134,7 +156,7 @@ def problems_of(output, case: PanelCase, values: dict[str, float], ideal: bool) 
             problems.append(f"an unstable design, but the status line says {status!r}")
     elif status:
         problems.append(f"a stable design, but the status line says {status!r}")
-    for start, (attribute, decimals) in ROWS.items():
+    for start, (attribute, decimals) in case.rows.items():
         row = next((cells for name, cells in table.items() if name.startswith(start) and "ideal" not in name), None)
         if row is None:
             problems.append(f"no readout row {start!r}")
@@ -292,7 +314,7 @@ def test_every_slider_of_the_panel_end_to_end(request, case):
     with tab.screenshot_on_failure(case.short):
         page = open_notebook(tab.page, lab, f"panel_{case.notebook}", f"railsusp-{case.short}")
         run_all_cells(tab.page, page)
-        output = widget_output(page, C_SKY.label)
+        output = widget_output(page, case.controls[0].label)
         output.scroll_into_view_if_needed()
         driver = Driver(output, case)
         driver.settle("the panel's first drawing", f"{case.short}_loaded")

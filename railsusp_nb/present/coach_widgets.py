@@ -29,6 +29,7 @@ _ENDS = ("front", "rear")
 _SPEED_RANGE = (20.0, 70.0)     # m/s: the chapter's speed sweep
 _PITCH_MAX = 10e6               # N·m·s/rad: five times the local skyhook's c_sky l² at 30 kN·s/m on the MK III
 _BOUNCE_MAX = 300e3             # N·s/m: the quarter car's panels' range
+_LABEL_WIDTH, _CONTROL_WIDTH = "235px", "525px"
 
 
 def speed_slider(value: float = 31.0, low: float = _SPEED_RANGE[0], high: float = _SPEED_RANGE[1]) -> w.FloatSlider:
@@ -40,10 +41,11 @@ def speed_slider(value: float = 31.0, low: float = _SPEED_RANGE[0], high: float 
 
 
 def pitch_gain_slider(value_MNms: float = 2.0, max_MNms: float = _PITCH_MAX / 1e6) -> w.FloatSlider:
-    """Slider for the modal pitch gain c_pitch, in MN·m·s/rad (display unit; the panel converts to N·m·s/rad)."""
+    """Slider for the modal pitch gain c_pitch, in MN·m·s/rad (display unit; the panel converts to N·m·s/rad), in
+    steps of 0.01, its readout's last digit (so that the local skyhook's c_sky l², e.g. 1.92, is a handle position)."""
     __tracebackhide__ = True
     value_MNms = _checks.within("value_MNms", value_MNms, 0.0, max_MNms, "MN*m*s/rad")
-    return w.FloatSlider(value=value_MNms, min=0.0, max=max_MNms, step=0.05, description="pitch gain c_pitch "
+    return w.FloatSlider(value=value_MNms, min=0.0, max=max_MNms, step=0.01, description="pitch gain c_pitch "
                          "[MN·m·s/rad]", readout_format=".2f", continuous_update=False, style=_STYLE,
                          layout=_layout())
 
@@ -110,6 +112,9 @@ class CoachPanel(_Panel):
         self.c_bounce.description = "bounce gain c_bounce [kN·s/m]"
         self.c_pitch = pitch_gain_slider(c_pitch / 1e6)
         self.fc = cutoff_slider(fc)
+        for control in (self.speed, self.c_bounce, self.c_pitch, self.fc):
+            # the pitch gain's unit is the longest label of any panel: one wider label column, tracks still aligned
+            control.style.description_width, control.layout.width = _LABEL_WIDTH, _CONTROL_WIDTH
         moving = [*self.lines_psd.values(), *self.lines_psd_passive.values(), *self.lines_grad.values(),
                   *self.lines_grad_passive.values()]
         super().__init__(figure, [self.speed, self.c_bounce, self.c_pitch, self.fc], moving)

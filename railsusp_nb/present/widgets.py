@@ -221,7 +221,9 @@ class _Panel:
         self.controls = controls
         for control in controls:
             control.observe(self._on_change, names="value")
-        left = w.VBox(controls, layout=w.Layout(flex="0 0 auto", width="490px"))
+        # the column as wide as its widest control, plus a margin: the readout beside it never covers a control
+        widest = max(float(str(control.layout.width).removesuffix("px")) for control in controls)
+        left = w.VBox(controls, layout=w.Layout(flex="0 0 auto", width=f"{widest + 10:.0f}px"))
         right = w.VBox([self.readout, self.status], layout=w.Layout(flex="1 1 auto", min_width="300px",
                                                                     overflow="auto"))
         self.widget = w.VBox([w.HBox([left, right]), self.image])
