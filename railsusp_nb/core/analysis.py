@@ -5,12 +5,12 @@ displacement in m beside a velocity in m/s) and misnames modes when two coordina
 each eigenvalue λᵢ gets the *participation factor* of every state k, pₖᵢ = |vₖᵢ wᵢₖ| / Σₖ |vₖᵢ wᵢₖ| (v right,
 w left eigenvectors, W = V⁻¹; Pérez-Arriaga, Verghese & Schweppe 1982), which does not depend on how the states
 are scaled and sums to 1; summed over the states of one owner (a body's displacement and velocity, a node, a
-controller's states) it says how much of the mode lives there. Eigenvalues are then assigned to owners, each owner
-taking at most as many eigenvalues as it has states, by the assignment with the largest total participation (a linear
-assignment of eigenvalues to the owners' states, solved exactly by ``scipy.optimize.linear_sum_assignment``) — so
-that for the passive vehicle every coordinate's mode appears exactly once, and in a strongly mixed closed loop no
-mode is pushed onto an owner it hardly lives in because a stronger claim took the owner it does live in. A complex
-pair whose two eigenvalues land on two owners is named after the one it participates in more.
+controller's states) it says how much of the mode lives there. Modes are then assigned to owners, each owner taking
+at most as many eigenvalues as it has states (a complex pair two of one owner), by the assignment with the largest
+total participation (a small integer program, solved exactly) — so that for the passive vehicle every coordinate's
+mode appears exactly once, and in a strongly mixed closed loop no mode is pushed onto an owner it hardly lives in
+because a stronger claim came first. Where the state count still forces a mode onto an owner with under half of the
+mode's largest share, the mode says where it mostly lives (:attr:`Mode.mostly`).
 """
 
 from __future__ import annotations
