@@ -38,6 +38,14 @@ LOCAL = ("file:", "data:", "blob:", "about:")
 _MATHJAX_DONE = """() => window.MathJax && MathJax.isReady && MathJax.Hub.queue.pending === 0
     && !MathJax.Hub.queue.running"""
 
+# Displayed equations whose typeset content runs past the right edge of their box (cut off there): the start of the
+# TeX of each and by how many pixels.
+_CUT_OFF_JS = """() => [...document.querySelectorAll('div.MathJax_Display')].map(d => {
+  const box = d.getBoundingClientRect();
+  const right = Math.max(box.right, ...[...d.querySelectorAll('*')].map(e => e.getBoundingClientRect().right));
+  return [(d.nextElementSibling ? d.nextElementSibling.textContent : '').slice(0, 40), Math.round(right - box.right)];
+}).filter(([, past]) => past > 1)"""
+
 # Every TeX source MathJax found (a <script type="math/tex...">) with the element it typeset just before it.
 _TYPESET_JS = """() => {
   const scripts = [...document.querySelectorAll('script[type^="math/tex"]')];
@@ -148,6 +156,8 @@ def test_equations_are_typeset_offline(request, name):
         found = tab.page.evaluate(_TYPESET_JS)
         assert found["scripts"] > 0 and not found["untypeset"], f"{name}: not typeset: {found['untypeset']}"
         assert found["errors"] == 0, f"{name}: {found['errors']} TeX errors"
+        cut = tab.page.evaluate(_CUT_OFF_JS)
+        assert not cut, f"{name}: displayed equations run past the right edge of their box: {cut}"
     if name == "01_model.html":
         # the chapter of the derivation: inline symbols and the matrices of eqs. (4)-(5), all typeset
         found = tab.page.evaluate(_TYPESET_JS)

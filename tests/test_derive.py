@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 from railsusp_nb import MK3, ROLES, VehicleParams, quarter_car
 from railsusp_nb.core.params import RANGES
 from railsusp_nb.symbolic import derive, errata
-from railsusp_nb.symbolic.network import Body, Damper, Network, Node, Output, Spring, Track
+from railsusp_nb.symbolic.network import SIDE_VIEW, Body, Damper, Network, Node, Output, Spring, Track
 
 
 def hand_derived(p: VehicleParams):
@@ -205,3 +205,26 @@ def test_printed_roughness_exponent_is_unphysical():
     meant = float(errata.track_rms_displacement(sp.Float(2.5e-7)))
     assert printed > 1e4 and 1e-3 < meant < 1e-2
     assert meant == pytest.approx(np.sqrt(2.5e-7 * (1 / 0.01 - 1 / 1.0)), rel=1e-12)
+
+
+def test_a_long_equation_set_on_lines_is_the_same_equation():
+    """The aligned lines of the side view's pitch equation, their layout removed, are its one-line LaTeX."""
+    pitch = derive.equations_of_motion(SIDE_VIEW)[1]
+    lines = derive.latex(pitch, terms_per_line=2)
+    assert lines.startswith(r"\begin{aligned}") and lines.count(r"\\") == 2      # six terms, three lines
+
+    def bare(text: str) -> str:
+        for markup in (r"\begin{aligned}", r"\end{aligned}", r"\\", r"\quad", "&"):
+            text = text.replace(markup, "")
+        return "".join(text.split())
+
+    assert bare(lines) == bare(derive.latex(pitch))
+    assert derive.latex(pitch, terms_per_line=6) == derive.latex(pitch)             # short enough: one line
+    with pytest.raises(ValueError, match="terms_per_line"):
+        derive.latex(pitch, terms_per_line=0)
+
+
+def test_display_names_of_the_coach_coordinates():
+    assert derive.latex(sp.Symbol("thdd_c")) == r"\ddot{\theta}_{c}"
+    assert derive.latex(sp.Symbol("f_act_front")) == r"f_{act,front}"
+    assert derive.latex(sp.Symbol("zd_v")) == r"\dot{z}_{v}"

@@ -328,7 +328,10 @@ _CONF = {
     "mathjax2_config": {
         # STIX-Web is the only web font jupyter-server-mathjax ships; MathJax's default (TeX) would be fetched
         # and fail, and no image fonts exist
-        "HTML-CSS": {"availableFonts": [], "preferredFont": None, "webFont": "STIX-Web", "imageFont": None},
+        # a displayed equation wider than the page breaks at an operator instead of being cut off at its right edge
+        # (01's equation of the bogie); no slower to typeset
+        "HTML-CSS": {"availableFonts": [], "preferredFont": None, "webFont": "STIX-Web", "imageFont": None,
+                     "linebreaks": {"automatic": True}},
         "MathMenu": {"showRenderer": False, "showLocale": False},
         # no quick preview pass before the real typesetting: a page's equations are final about a third sooner
         # (01's 148 in 2.4 s instead of 3.8 s in headless Chromium)
