@@ -14,8 +14,6 @@ import matplotlib  # noqa: E402
 matplotlib.use("Agg")
 
 
-
-
 def pytest_collection_modifyitems(items):
     """The browser modules first (about a minute each, the longest scopes by far), so that two workers finish
     together: workers take scopes in collection order, and a long one taken last leaves the other worker idle."""
