@@ -17,3 +17,18 @@ def median_seconds(call: Callable[[], object], repeats: int, warmup: int = 1) ->
         times.append(time.perf_counter() - start)
     times.sort()
     return times[len(times) // 2]
+
+
+def output_product_seconds(states: int, outputs: int, inputs: int, samples: int) -> float:
+    """Median time [s] of the blocked recursion's output product alone (:mod:`railsusp_nb.core.blocked`) on random
+    arrays of its sizes: every block's starting state and input windows times the block's output matrices."""
+    import numpy as np
+
+    from railsusp_nb.core.blocked import BLOCK
+
+    rng = np.random.default_rng(0)
+    blocks = -(-samples // BLOCK)
+    X = rng.normal(size=(blocks, states + inputs * BLOCK))
+    W = rng.normal(size=(outputs, X.shape[1], BLOCK))
+    Y = np.empty((outputs, blocks, BLOCK))
+    return median_seconds(lambda: np.matmul(X, W, out=Y), repeats=21)

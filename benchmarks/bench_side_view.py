@@ -10,8 +10,8 @@ Baselines:
 * panel: the same numbers and figure computed and re-plotted from scratch with pyplot, saved as PNG;
 * simulate: scipy.signal.lsim(interp=False) on the closed loop with each wheelset's delayed input built by hand.
 
-For simulate the script also times, on arrays of the same sizes, the compiled primitives the delayed engine is made
-of — one filter section per mode, the drive and output matrix products — to show where the time goes.
+For simulate the script also times the blocked recursion's output product alone, on arrays of the same sizes, to
+show where the time goes.
 BLAS runs single-threaded on both sides: small products, where threads only contend on a shared machine.
 """
 
@@ -32,9 +32,8 @@ import numpy as np  # noqa: E402
 from scipy import signal  # noqa: E402
 
 import railsusp_nb as rs  # noqa: E402
-from _timing import median_seconds  # noqa: E402
+from _timing import median_seconds, output_product_seconds  # noqa: E402
 from railsusp_nb.core.delayed_spectrum import spectral_variances  # noqa: E402
-from railsusp_nb.core.response import _EPS, _REAL_SECTION_LIMIT  # noqa: E402
 from railsusp_nb.core.stationary import delayed_relative  # noqa: E402
 from railsusp_nb.core.wheelbase import wheelset_delays, whole_sample_shifts  # noqa: E402
 from railsusp_nb.present.coach_widgets import CoachPanel  # noqa: E402
@@ -104,22 +103,6 @@ def panel_update() -> None:
     print(f"  {'ratio baseline / ours':64s} {base / update:8.1f}")
 
 
-def _sections(system: rs.LinearModel, dt: float) -> dict[str, int]:
-    """How many sections of each kind the delayed engine runs for ``system`` at ``dt`` (as in response.py)."""
-    rails = [system.state_index(s) for s in system.tracks.values()]
-    vehicle = np.setdiff1d(np.arange(len(system.states)), rails)
-    mu = np.exp(np.linalg.eigvals(system.A[np.ix_(vehicle, vehicle)]) * dt)
-    kinds = {"real": 0, "pair": 0, "complex": 0}
-    for pole in mu[mu.imag >= 0]:
-        if pole.imag == 0:
-            kinds["real"] += 1
-        elif 3 * _EPS / (2 * pole.imag * (1 - abs(pole))) <= _REAL_SECTION_LIMIT:
-            kinds["pair"] += 1
-        else:
-            kinds["complex"] += 1
-    return kinds
-
-
 def simulate_against_lsim() -> None:
     speed, dt = 40.0, 1e-3          # at 40 m/s every wheelset delay of both coaches is a whole number of 1 ms steps
     t = dt * np.arange(100_001)
@@ -141,37 +124,15 @@ def simulate_against_lsim() -> None:
         y, (_, y_ref, _) = rs.simulate(system, t, v, speed=speed), signal.lsim(model, U, t, interp=False)
         worst = max(np.abs(y[n] - y_ref[:, k]).max() / np.abs(y_ref[:, k]).max()
                     for k, n in enumerate(system.outputs) if np.abs(y_ref[:, k]).max() > 0)
-        kinds = _sections(system, dt)
-        n_rows = kinds["real"] + 2 * (kinds["pair"] + kinds["complex"])
-        print(f"  {name}: {len(system.states)} states, {len(system.outputs)} outputs, sections {kinds}")
+        print(f"  {name}: {len(system.states)} states, {len(system.outputs)} outputs")
         print(f"    railsusp_nb.simulate            {1e3 * ours:8.2f} ms (median of 21)")
         print(f"    scipy.signal.lsim               {1e3 * base:8.1f} ms (median of 3)")
         print(f"    speed-up                        {base / ours:8.1f} x  (target >= 50)")
         print(f"    largest difference / peak       {worst:8.1e}")
-        _where_the_time_goes(kinds, n_rows, len(system.outputs), len(shifts), t.size, ours)
-
-
-def _where_the_time_goes(kinds: dict[str, int], n_rows: int, n_outputs: int, wheelsets: int, N: int,
-                         total: float) -> None:
-    """The engine's compiled primitives timed alone on arrays of its sizes: one section per mode over the whole
-    record, the drive product (modes x 2·wheelsets shifted copies) and the output product (outputs x modes + rails)."""
-    rng = np.random.default_rng(0)
-    x, z = rng.normal(size=N), rng.normal(size=N) + 1j * rng.normal(size=N)
-    real = median_seconds(lambda: signal.lfilter([1.0], [1.0, -0.99], x), repeats=21)
-    pair = median_seconds(lambda: signal.sosfilt(np.array([[1.0, 0, 0, 1.0, -1.98, 0.981]]), z), repeats=21)
-    cplx = median_seconds(lambda: signal.lfilter([1.0], [1.0, -0.99 + 0.01j], z), repeats=21)
-    shifted, drive = rng.normal(size=(2 * wheelsets, N)), rng.normal(size=(n_rows, 2 * wheelsets))
-    basis, weight = rng.normal(size=(n_rows + wheelsets, N)), rng.normal(size=(n_outputs, n_rows + wheelsets))
-    products = median_seconds(lambda: (drive @ shifted, weight @ basis), repeats=11)
-    filters = kinds["real"] * real + kinds["pair"] * pair + kinds["complex"] * cplx
-    print(f"    where the time goes (primitives alone, same sizes):")
-    print(f"      filter sections   {1e3 * filters:6.2f} ms  ({kinds['real']} real x {1e3 * real:.2f}, {kinds['pair']} "
-          f"pairs x {1e3 * pair:.2f}, {kinds['complex']} complex x {1e3 * cplx:.2f} ms: scipy's compiled loops, "
-          f"{1e9 * real / N:.1f}-{1e9 * cplx / N:.1f} ns per sample and section)")
-    print(f"      matrix products   {1e3 * products:6.2f} ms  (drive {n_rows}x{2 * wheelsets}, output "
-          f"{n_outputs}x{n_rows + wheelsets}, over {N} samples)")
-    print(f"      the rest          {1e3 * max(total - filters - products, 0.0):6.2f} ms  (shifted copies, complex "
-          "views, rail heights, set-up)")
+        rails = len(system.tracks)
+        product = output_product_seconds(len(system.states), len(system.outputs), rails, t.size)
+        print(f"    of which the output product     {1e3 * product:8.2f} ms (alone, on arrays of its sizes: the floor "
+              "of the blocked recursion)")
 
 
 def main() -> None:

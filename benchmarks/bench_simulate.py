@@ -16,7 +16,7 @@ import numpy as np  # noqa: E402
 from scipy import signal  # noqa: E402
 
 import railsusp_nb as rs  # noqa: E402
-from _timing import median_seconds  # noqa: E402
+from _timing import median_seconds, output_product_seconds  # noqa: E402
 
 
 def main() -> None:
@@ -36,6 +36,9 @@ def main() -> None:
         print(f"  scipy.signal.lsim ZOH       {1e3 * baseline:8.2f} ms (median of 3)")
         print(f"  speed-up                    {baseline / ours:8.1f} x")
         print(f"  largest difference / peak   {worst:8.1e}")
+        product = output_product_seconds(len(system.states), len(system.outputs), 1, t.size)
+        print(f"  of which the output product {1e3 * product:8.2f} ms (alone, on arrays of its sizes: the floor of the "
+              "blocked recursion)")
 
 
 if __name__ == "__main__":

@@ -1,11 +1,12 @@
-"""weight_signal (quintic spline, no lag) vs its former method, the exact zero-order hold in modal form
+"""weight_signal (quintic spline, no lag) vs its former method, the exact zero-order hold
 (railsusp_nb.core.response.zoh_filter, the engine of simulate), on 600 s of a seeded signal at 1 kHz (the only rate
 the former method accepted), W_b, in one process; and weight_signal alone at the recording rates.
 
 Run: .venv/bin/python benchmarks/bench_weighting.py   (prints both medians and the ratio)
-The spline runs the analog filter exactly in the complex Schur basis (complex one-pole sections, six taps per step),
-the zero-order hold in real modal sections: the spline is expected to be several times slower, and both weight an
-hour of 1 kHz samples in about a second. BLAS runs single-threaded on both sides.
+Both run the analog filter's exact recursion in blocks of samples as matrix products (railsusp_nb.core.blocked); the
+spline reads six taps of its B-spline coefficients per step (six input windows) after the spline prefilter, the
+zero-order hold one sample: the spline is expected to be several times slower, and both weight an hour of 1 kHz
+samples in well under a second. BLAS runs single-threaded on both sides.
 """
 
 from __future__ import annotations

@@ -10,7 +10,8 @@ SYSTEMS = {
     "passive": PLANT,
     "ideal skyhook": close_loop(PLANT, Skyhook(40e3, fc=None)),
     "practical skyhook": close_loop(PLANT, Skyhook(40e3, fc=0.1, zeta=0.7)),
-    # c_sky = 0 leaves the filter uncoupled with a double pole (zeta = 1): a Jordan block, the Schur path
+    # c_sky = 0 leaves the filter uncoupled with a double pole (zeta = 1): a Jordan block, which no eigenvector
+    # basis holds
     "repeated pole": close_loop(PLANT, Skyhook(0.0, fc=0.5, zeta=1.0)),
 }
 
@@ -30,18 +31,6 @@ def test_simulate_equals_lsim_zero_order_hold(name):
         peak = np.abs(reference[:, k]).max()
         # the same exact ZOH recursion by two routes: 1e-9 of the peak is far above round-off (~1e-12)
         np.testing.assert_allclose(ours[output], reference[:, k], rtol=0, atol=1e-9 * peak, err_msg=output)
-
-
-@pytest.mark.parametrize("dt", [2e-5, 1e-3])
-def test_the_repeated_pole_case_really_takes_the_schur_path(dt, monkeypatch):
-    from railsusp_nb.core import response
-
-    taken = []
-    monkeypatch.setattr(response, "_schur", lambda *args: taken.append(True) or np.zeros((args[2].shape[0],
-                                                                                         args[3].size)))
-    t = dt * np.arange(101)
-    simulate(SYSTEMS["repeated pole"], t, np.ones_like(t))
-    assert taken
 
 
 def test_step_response_follows_the_track():
@@ -140,14 +129,14 @@ EXACTNESS = {
     "practical skyhook 0.1 Hz": close_loop(PLANT, Skyhook(30e3, fc=0.1)),
     "practical skyhook 0.01 Hz": close_loop(PLANT, Skyhook(30e3, fc=0.01)),
     "skyhook with a 5 Hz actuator": close_loop(PLANT, Skyhook(30e3, fc=0.1, actuator_hz=5.0)),
-    "repeated pole (Schur path)": SYSTEMS["repeated pole"],
+    "repeated pole": SYSTEMS["repeated pole"],
 }
 
 
 @pytest.mark.parametrize("dt", [2e-5, 1e-4, 1e-3, "coarse"])
 @pytest.mark.parametrize("name", EXACTNESS)
-def test_every_filter_path_is_exact_to_1e_10_of_the_peak(name, dt):
-    """From 20 µs (slow modes close to z = 1, where real second-order sections lose digits) to the coarse-grid
+def test_simulate_is_exact_to_1e_10_of_the_peak(name, dt):
+    """From 20 µs (slow modes close to z = 1, where a recursion's rounding has the longest memory) to the coarse-grid
     limit, every output stays within 1e-10 of its peak of the same recursion run in extended precision. 2 s of
     seeded track (1e5 samples at 20 µs: the extended-precision loop is slow) are enough: the rounding of a pole
     shows within the first periods of the fastest modes and grows with time, so a late-peaking error would show."""

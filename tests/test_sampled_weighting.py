@@ -236,10 +236,10 @@ def test_the_discretisation_is_the_analog_filter_driven_by_the_spline():
 
 
 def test_zero_order_hold_variant_equals_the_engine_of_simulate():
-    """With the zero-order hold the generic discretisation is the exact zero-order-hold recursion of
-    ``railsusp_nb.simulate`` (modal form, :func:`railsusp_nb.core.response.zoh_filter`; weight_signal's method before
-    the spline; 1 kHz, a signal starting at 0 so that both start at rest): equal to 1e-11 of the peak (rounding of two
-    recursions)."""
+    """With the zero-order hold the generic discretisation (the hold's matrix exponential, its start in the steady
+    state) is the exact zero-order-hold recursion of ``railsusp_nb.simulate`` (:func:`railsusp_nb.core.response.
+    zoh_filter`: its own discretisation, from rest; weight_signal's method before the spline; 1 kHz, a signal starting
+    at 0 so that both start at rest): equal to 1e-11 of the peak (rounding of two discretisations)."""
     t = rs.time_grid(10.0, 1e-3)
     a = np.sin(2 * np.pi * 3.0 * t) + 0.3 * np.random.default_rng(7).normal(size=t.size)
     a[0] = 0.0

@@ -8,7 +8,6 @@ import pytest
 from scipy import linalg, signal
 
 import railsusp_nb as rs
-from railsusp_nb.core import response
 from railsusp_nb.core.wheelbase import wheelset_delays, whole_sample_shifts
 
 TRACK = rs.RandomTrack(2.5e-7, 31.0)
@@ -57,12 +56,9 @@ def _dense(system, t, v, shifts):
 
 
 @pytest.mark.parametrize("dt", [2e-5, 1e-4, 1e-3, 5e-3])
-@pytest.mark.parametrize("path", ["modal", "schur"])
-def test_simulate_is_exact_at_fine_and_coarse_steps(dt, path, monkeypatch):
-    """The modal path (poles from the continuous eigenvalues) and the Schur fallback for ill-conditioned eigenvectors
-    (forced here), against the dense recursion, from 20 µs to the coarse limit."""
-    if path == "schur":
-        monkeypatch.setattr(response.np.linalg, "cond", lambda _: 1e12)
+def test_simulate_is_exact_at_fine_and_coarse_steps(dt):
+    """The blocked recursion with the rails apart against the dense recursion in absolute coordinates, one step at a
+    time, from 20 µs to the coarse limit."""
     system = rs.close_loop(rs.side_view(rs.MK3_COACH), rs.Skyhook(30e3))
     speed = 20.0                       # delays 0.13, 0.8, 0.93 s: whole samples of every dt here
     t = dt * np.arange(round((1.2 if dt < 1e-3 else 4.0) / dt) + 1)

@@ -46,7 +46,7 @@ def test_gradient_peak_equals_simulate_on_the_same_grid(controller):
     dt = min(0.01, 0.1 * 2 * np.pi / np.abs(np.linalg.eigvals(track_relative(system).A)).max())
     t = time_grid(30.0, dt)
     r = simulate(system, t, gradient_velocity(t, gradient=0.01, speed=31.0, accel_limit=0.2, start=0.0))
-    # both are the exact ZOH recursion on one grid (batched einsum vs modal lfilter): round-off only
+    # both are the exact ZOH recursion on one grid (batched einsum vs blocked matrix products): round-off only
     assert result.gradient_peak[0] == pytest.approx(np.abs(r["defl"]).max(), rel=1e-9)
 
 

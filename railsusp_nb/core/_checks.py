@@ -136,14 +136,15 @@ def array(name: str, value: object, *, ndim: int | None = 1, minimum: float | No
         raise ValueError(f"{name} has shape {x.shape}; valid: {valid}")
     if x.size == 0 and not empty:
         raise ValueError(f"{name} is empty; valid: {valid}, not empty")
-    bad = ~np.isfinite(x)
-    if nan:
-        bad &= ~np.isnan(x)
-    if minimum is not None:
-        with np.errstate(invalid="ignore"):
-            bad |= (x <= minimum) if strict else (x < minimum)
-    if bad.any():
-        raise ValueError(f"{name} holds {float(x[bad].ravel()[0])!r}, out of range; valid: {valid}")
+    if nan or minimum is not None or not np.isfinite(x).all():     # one pass over a long record that is all right
+        bad = ~np.isfinite(x)
+        if nan:
+            bad &= ~np.isnan(x)
+        if minimum is not None:
+            with np.errstate(invalid="ignore"):
+                bad |= (x <= minimum) if strict else (x < minimum)
+        if bad.any():
+            raise ValueError(f"{name} holds {float(x[bad].ravel()[0])!r}, out of range; valid: {valid}")
     return x
 
 

@@ -14,10 +14,9 @@ signal on step k is u(k·dt + τ) = Σᵢ (τ/dt)ⁱ Σⱼ M[i, j] c[k + j] and 
     x[k+1] = Φ x[k] + Σⱼ Γⱼ c[k + j],      Φ = e^{A dt},  Γ = [G₀ … G_d] M,  Gᵢ = ∫₀^dt e^{A(dt−τ)} B (τ/dt)ⁱ dτ,
 
 the Gᵢ from one matrix exponential of A augmented by a chain of integrators (Van Loan, 1978). The recursion runs in
-the complex Schur basis of Φ (Φ = Z T Zᴴ, Z unitary): each coordinate is a complex one-pole filter (compiled
-``scipy.signal.lfilter``) of its drive plus the later coordinates. Nothing is amplified (Z is unitary) and no
-second-order direct form is used, whose coefficients lose digits when poles are near z = 1 (a 0.4 Hz high pass at
-1 kHz: z = 0.998).
+blocks of samples as matrix products (:mod:`railsusp_nb.core.blocked`), each tap one window of the padded
+coefficients; its rounding is that of the one-step recursion, also for poles near z = 1 (a 0.4 Hz high pass at
+1 kHz: z = 0.998), where the coefficients of a second-order direct form would lose digits.
 
 A symmetric hold (the first-order hold, the splines) has no lag; the zero-order hold lags by half a sample. Which
 hold the comfort weightings use, and why, is in :mod:`railsusp_nb.core.comfort`.
@@ -31,9 +30,9 @@ from fractions import Fraction
 from types import MappingProxyType
 
 import numpy as np
-from scipy import linalg, ndimage, signal
+from scipy import linalg, ndimage
 
-from . import _checks
+from . import _checks, blocked
 
 __all__ = ["PolynomialHold", "HOLDS", "HeldFilter", "held_filter"]
 
@@ -89,8 +88,6 @@ HOLDS = MappingProxyType({h.name: h for h in (
     _spline_hold("quintic spline", 5),
 )})
 
-_BLOCK = 32768  # samples per block: the complex work arrays stay small; only the output is full length
-
 
 @dataclass(frozen=True, eq=False)
 class HeldFilter:
@@ -119,28 +116,11 @@ class HeldFilter:
         """The output y[k] at the sample instants of the input samples ``u`` (a 1-D float array of more than 3
         samples), the filter starting in the steady state of a constant input equal to ``u[0]`` (so that an offset
         causes no start-up transient; A must be invertible)."""
-        padded = self._coefficients(u)
-        offset = -min(self.hold.taps)
-        T, Z = linalg.schur(self.phi, output="complex")
-        n = T.shape[0]
-        zh_gamma = Z.conj().T @ self.gamma             # (n, taps)
-        out_weights = self.C[0] @ Z                    # (n,)
-        state = Z.conj().T @ (-np.linalg.solve(self.A, self.B[:, 0]) * u[0])
-        y = np.empty(u.size)
-        for start in range(0, u.size, _BLOCK):
-            b = min(_BLOCK, u.size - start)
-            window = np.stack([padded[offset + start + j: offset + start + j + b] for j in self.hold.taps])
-            drive = zh_gamma @ window                  # drive[:, m] moves w[start + m] to w[start + m + 1]
-            w = np.empty((n, b), dtype=complex)
-            next_state = np.empty(n, dtype=complex)
-            for i in range(n - 1, -1, -1):
-                d = drive[i] + T[i, i + 1:] @ w[i + 1:] if i < n - 1 else drive[i]
-                # w_i[m] = T_ii w_i[m-1] + d[m-1], w_i[0] = state_i: lfilter([0, 1], [1, -T_ii]) with zi = state_i
-                w[i], zf = signal.lfilter([0.0, 1.0], [1.0, -T[i, i]], d, zi=[state[i]])
-                next_state[i] = zf[0]
-            y[start:start + b] = (out_weights @ w).real
-            state = next_state
-        return y + self.D[0, 0] * u
+        steady = -np.linalg.solve(self.A, self.B[:, 0]) * u[0]
+        taps = np.asarray(self.hold.taps) - min(self.hold.taps)       # the padded sequence starts at the first tap
+        y = blocked.run(self.phi, self.gamma, self.C, np.zeros((1, taps.size)), self._coefficients(u), taps, u.size,
+                        steady)
+        return y[0] + self.D[0, 0] * u
 
     def response(self, f_hz: np.ndarray) -> np.ndarray:
         """The discrete frequency response (complex) at ``f_hz`` [Hz] (0 < f <= fs/2, fs = 1/dt): C (zI − Φ)⁻¹

@@ -1,0 +1,124 @@
+"""The exact discrete recursion ``x[k+1] = Φ x[k] + Σ_j Γ_j u[k + t_j]``, ``y[k] = C x[k] + Σ_j D_j u[k + t_j]``
+(input j reads the signal u at the fixed tap t_j), run in blocks of samples as matrix products instead of one sample
+at a time.
+
+Within a block of L samples starting at k₀ = bL, every output is a fixed linear function of the block's starting
+state and of the block's inputs: ``y[k₀+i] = C Φⁱ x[k₀] + Σ_{l<i} C Φ^{i−1−l} Γ u[k₀+l] + D u[k₀+i]``. Stacking the
+starting states and the input windows of all blocks as the rows of one matrix X, all outputs of all blocks are one
+product X·W (W holds C Φⁱ and the first L Markov parameters C Φᵐ Γ). The starting states obey a recursion of
+the same kind, one block per step (``s[b+1] = Φᴸ s[b] + drive[b]``, the drives one product of X's input windows),
+solved by blocks of blocks: Horner's rule gives each outer block's drive, the outer blocks' starting states come
+from one level up, and then every step within the outer blocks is one small product over all of them at once.
+
+Nothing is diagonalised: repeated and nearly repeated poles need no special case, and every number is a short sum
+of products of the powers Φⁱ (formed by repeated multiplication, as the one-step recursion would), so the rounding
+is that of the one-step recursion, not of an eigenvector basis. The products are BLAS matrix products, which is
+what makes this fast. A delay of a wheelset or a tap of a hold is one window of the one padded signal: L columns
+of X, no copy of the record.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["run"]
+
+#: samples per block L. The output product costs (states + inputs·L) multiply-adds per output and sample, the
+#: recursion of the starting states a few small products per block; 16 was the fastest for the quarter car's
+#: closed loop (benchmarks/bench_simulate.py: 8, 12, 24 and 32 were 15–30 % slower) and as fast as 8 for the side
+#: view.
+BLOCK = 16
+#: blocks of blocks in the recursion of the starting states, and the count of steps left to a plain loop
+_OUTER = 16
+_LOOP = 48
+
+
+def _powers(phi: np.ndarray, count: int) -> np.ndarray:
+    """Φ⁰ … Φ^count by repeated multiplication (the rounding of the one-step recursion)."""
+    P = np.empty((count + 1,) + phi.shape)
+    P[0] = np.eye(phi.shape[0])
+    for i in range(count):
+        np.matmul(P[i], phi, out=P[i + 1])
+    return P
+
+
+def _lags(L: int) -> tuple[np.ndarray, np.ndarray]:
+    """For output sample i of a block and input sample l of the same block: the lag i − 1 − l, and where l < i."""
+    lag = np.arange(L)[None, :] - 1 - np.arange(L)[:, None]            # [l, i]
+    return np.where(lag >= 0, lag, 0), lag >= 0
+
+
+def _starts(Q: np.ndarray, drive: np.ndarray, s0: np.ndarray) -> np.ndarray:
+    """Rows s[b] of s[0] = s0, s[b+1] = Q s[b] + drive[b], for b = 0 … len(drive) − 1 (``drive`` is blocks x states).
+
+    Blocks of blocks: the drive of each outer block (Horner's rule over its steps), the outer blocks' starting
+    states by the same function one level up, then the steps within every outer block at once — each step one
+    small matrix product over all outer blocks, the rounding that of the one-step recursion."""
+    count, n = drive.shape
+    QT = np.ascontiguousarray(Q.T)
+    if count <= _LOOP:
+        s, S = s0, np.empty_like(drive)
+        for b in range(count):
+            S[b] = s
+            s = s @ QT + drive[b]
+        return S
+    L = _OUTER
+    outer = -(-count // L)
+    padded = np.zeros((outer * L, n))
+    padded[:count] = drive
+    steps = padded.reshape(outer, L, n).transpose(1, 0, 2)           # [step within the outer block, block, state]
+    e = steps[0].copy()
+    for i in range(1, L):
+        e = e @ QT + steps[i]
+    S = np.empty((L, outer, n))
+    S[0] = _starts(np.linalg.matrix_power(Q, L), e, s0)
+    for i in range(L - 1):
+        np.matmul(S[i], QT, out=S[i + 1])
+        S[i + 1] += steps[i]
+    return S.transpose(1, 0, 2).reshape(outer * L, n)[:count]
+
+
+def _windows(X: np.ndarray, signal: np.ndarray, tap: int, L: int) -> None:
+    """Fill ``X`` (blocks x L) with ``signal[bL + l + tap]``, zero outside the signal: whole rows straight from the
+    record, the at most two rows that cross its ends through a small zero-padded copy."""
+    blocks = X.shape[0]
+    first = min(blocks, -(-max(0, -tap) // L))                   # rows from here on start inside the signal
+    last = max(first, min(blocks, (signal.size - tap) // L))     # rows before here end inside it
+    X[first:last] = signal[first * L + tap:last * L + tap].reshape(last - first, L)
+    for rows in (slice(0, first), slice(last, blocks)):
+        if rows.start == rows.stop:
+            continue
+        k = np.arange(rows.start * L, rows.stop * L) + tap
+        inside = (k >= 0) & (k < signal.size)
+        X[rows] = np.where(inside, signal[np.where(inside, k, 0)], 0.0).reshape(-1, L)
+
+
+def run(phi: np.ndarray, gamma: np.ndarray, C: np.ndarray, D: np.ndarray, signal: np.ndarray,
+        taps: np.ndarray | None = None, samples: int | None = None, x0: np.ndarray | None = None) -> np.ndarray:
+    """Outputs ``y`` (outputs x ``samples``) of ``x[k+1] = Φ x[k] + Σ_j Γ_j signal[k + taps[j]]``, ``y[k] = C x[k]
+    + Σ_j D_j signal[k + taps[j]]``, ``x[0] = x0`` (zero by default): input j reads ``signal`` at the fixed offset
+    ``taps[j]`` (one input, ``taps = [0]``, by default), ``signal`` being zero outside its samples; ``samples``
+    defaults to its length.
+
+    ``phi`` (n x n), ``gamma`` (n x inputs), ``C`` (outputs x n), ``D`` (outputs x inputs). A wheelset delayed by
+    n_j samples is the tap −n_j; a hold reading neighbouring samples, taps on either side of 0."""
+    taps = np.zeros(1, dtype=int) if taps is None else np.asarray(taps, dtype=int)
+    samples = signal.size if samples is None else samples
+    n, m, p, L = phi.shape[0], taps.size, C.shape[0], BLOCK
+    blocks = -(-samples // L)
+    X = np.empty((blocks, n + m * L))
+    for j, tap in enumerate(taps):
+        _windows(X[:, n + j * L:n + (j + 1) * L], signal, int(tap), L)
+    P = _powers(phi, L)
+    markov = np.einsum("ks,msn,nj->mjk", C, P[:L], gamma)                   # C Φᵐ Γ_j: [lag, input, output]
+    lag, below = _lags(L)
+    W = np.zeros((p, n + m * L, L))
+    W[:, :n, :] = np.einsum("ks,isn->kni", C, P[:L])                          # C Φⁱ on the starting state
+    inputs = W[:, n:, :].reshape(p, m, L, L)                                  # [output, input, l, i]: a view of W
+    inputs[...] = np.where(below[None, None], markov[lag].transpose(3, 2, 0, 1), 0.0)
+    inputs[:, :, np.arange(L), np.arange(L)] += D[:, :, None]
+    drive_of = np.einsum("lsn,nj->jls", P[L - 1::-1][:L], gamma).reshape(m * L, n)  # Φ^{L−1−l} Γ_j
+    X[:, :n] = _starts(P[L], X[:, n:] @ drive_of, np.zeros(n) if x0 is None else np.asarray(x0, dtype=float))
+    y = np.empty((p, blocks, L))
+    np.matmul(X, W, out=y)
+    return y.reshape(p, blocks * L)[:, :samples]
