@@ -10,9 +10,8 @@ from railsusp_nb.core import blocked
 
 def _one_step(phi, gamma, C, D, signal, taps, samples, x0):
     x, y = x0.copy(), np.empty((C.shape[0], samples))
-    padded = np.concatenate([signal, np.zeros(samples + max(taps))])
     for k in range(samples):
-        u = padded[k + np.asarray(taps)]
+        u = np.array([signal[k + tap] if 0 <= k + tap < signal.size else 0.0 for tap in taps])
         y[:, k] = C @ x + D @ u
         x = phi @ x + gamma @ u
     return y
@@ -27,7 +26,9 @@ def _system(n, inputs, outputs, seed):
 
 # 1 and 15 samples: inside one block; 1000: 63 blocks (one level of blocks of blocks); 40_001: 2501 blocks (two)
 @pytest.mark.parametrize("samples", [1, 15, 16, 1000, 40_001])
-@pytest.mark.parametrize("taps", [[0], [3, 0, 7], [0, 1, 2, 3, 4, 5]])
+# one tap; taps sharing a window (a hold); delays, each with a window of its own, one of them sharing with another
+# tap and one the same tap twice
+@pytest.mark.parametrize("taps", [[0], [3, 0, 7], [0, 1, 2, 3, 4, 5], [0, -40, 5, -100, -100]])
 def test_blocked_equals_the_one_step_recursion(samples, taps):
     phi, gamma, C, D = _system(5, len(taps), 3, seed=samples + len(taps))
     signal = np.random.default_rng(1).normal(size=samples)

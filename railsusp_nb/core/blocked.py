@@ -78,19 +78,23 @@ def _starts(Q: np.ndarray, drive: np.ndarray, s0: np.ndarray) -> np.ndarray:
     return S.transpose(1, 0, 2).reshape(outer * L, n)[:count]
 
 
-def _windows(X: np.ndarray, signal: np.ndarray, tap: int, L: int) -> None:
-    """Fill ``X`` (blocks x L) with ``signal[bL + l + tap]``, zero outside the signal: whole rows straight from the
-    record, the at most two rows that cross its ends through a small zero-padded copy."""
-    blocks = X.shape[0]
-    first = min(blocks, -(-max(0, -tap) // L))                   # rows from here on start inside the signal
-    last = max(first, min(blocks, (signal.size - tap) // L))     # rows before here end inside it
-    X[first:last] = signal[first * L + tap:last * L + tap].reshape(last - first, L)
-    for rows in (slice(0, first), slice(last, blocks)):
-        if rows.start == rows.stop:
-            continue
-        k = np.arange(rows.start * L, rows.stop * L) + tap
-        inside = (k >= 0) & (k < signal.size)
-        X[rows] = np.where(inside, signal[np.where(inside, k, 0)], 0.0).reshape(-1, L)
+def _windows(taps: np.ndarray, L: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Group the taps into windows of the signal, each block reading one run of consecutive samples per window: a
+    tap joins the window before it when that widens it by fewer columns than a window of its own would take (L + the
+    span instead of L per tap: a hold's neighbouring samples share one window, a wheelset's delay gets its own).
+    Returns each window's first tap and width (columns of X), and each tap's first column among them."""
+    starts, widths, column = [], [], np.empty(taps.size, dtype=int)
+    members = 0
+    for j in np.argsort(taps, kind="stable"):
+        if starts and taps[j] - starts[-1] < L * members:
+            widths[-1] = L + taps[j] - starts[-1]
+            members += 1
+        else:
+            starts.append(int(taps[j]))
+            widths.append(L)
+            members = 1
+        column[j] = sum(widths[:-1]) + taps[j] - starts[-1]
+    return np.array(starts), np.array(widths), column
 
 
 def run(phi: np.ndarray, gamma: np.ndarray, C: np.ndarray, D: np.ndarray, signal: np.ndarray,
@@ -104,20 +108,35 @@ def run(phi: np.ndarray, gamma: np.ndarray, C: np.ndarray, D: np.ndarray, signal
     n_j samples is the tap −n_j; a hold reading neighbouring samples, taps on either side of 0."""
     taps = np.zeros(1, dtype=int) if taps is None else np.asarray(taps, dtype=int)
     samples = signal.size if samples is None else samples
-    n, m, p, L = phi.shape[0], taps.size, C.shape[0], BLOCK
+    n, p, L = phi.shape[0], C.shape[0], BLOCK
     blocks = -(-samples // L)
-    X = np.empty((blocks, n + m * L))
-    for j, tap in enumerate(taps):
-        _windows(X[:, n + j * L:n + (j + 1) * L], signal, int(tap), L)
+    starts, widths, column = _windows(taps, L)
+    # the signal with zeros around it, so that every window of every block is one strided view of it
+    lead = max(0, -int(starts.min()))
+    padded = np.zeros(lead + max(0, int((starts + widths).max())) + blocks * L)
+    count = max(0, min(signal.size, padded.size - lead))
+    padded[lead:lead + count] = signal[:count]
+    X = np.empty((blocks, n + int(widths.sum())))
+    first = n
+    for start, width in zip(starts, widths):
+        window = padded[lead + start:]
+        X[:, first:first + width] = (window[:blocks * L].reshape(blocks, L) if width == L else
+                                     np.lib.stride_tricks.as_strided(window, shape=(blocks, width),
+                                                                     strides=(L * window.itemsize, window.itemsize),
+                                                                     writeable=False))
+        first += width
     P = _powers(phi, L)
     markov = np.einsum("ks,msn,nj->mjk", C, P[:L], gamma)                   # C Φᵐ Γ_j: [lag, input, output]
     lag, below = _lags(L)
-    W = np.zeros((p, n + m * L, L))
+    W = np.zeros((p, X.shape[1], L))
     W[:, :n, :] = np.einsum("ks,isn->kni", C, P[:L])                          # C Φⁱ on the starting state
-    inputs = W[:, n:, :].reshape(p, m, L, L)                                  # [output, input, l, i]: a view of W
-    inputs[...] = np.where(below[None, None], markov[lag].transpose(3, 2, 0, 1), 0.0)
-    inputs[:, :, np.arange(L), np.arange(L)] += D[:, :, None]
-    drive_of = np.einsum("lsn,nj->jls", P[L - 1::-1][:L], gamma).reshape(m * L, n)  # Φ^{L−1−l} Γ_j
+    contribution = np.where(below[None, None], markov[lag].transpose(2, 3, 0, 1), 0.0)   # [input, output, l, i]
+    contribution[:, :, np.arange(L), np.arange(L)] += D.T[:, :, None]
+    drive_of = np.zeros((X.shape[1] - n, n))
+    steps = np.einsum("lsn,nj->jls", P[L - 1::-1][:L], gamma)                 # Φ^{L−1−l} Γ_j: [input, l, state]
+    for j, c in enumerate(column):
+        W[:, n + c:n + c + L, :] += contribution[j]
+        drive_of[c:c + L] += steps[j]
     X[:, :n] = _starts(P[L], X[:, n:] @ drive_of, np.zeros(n) if x0 is None else np.asarray(x0, dtype=float))
     y = np.empty((p, blocks, L))
     np.matmul(X, W, out=y)
