@@ -13,8 +13,8 @@ from one level up, and then every step within the outer blocks is one small prod
 Nothing is diagonalised: repeated and nearly repeated poles need no special case, and every number is a short sum
 of products of the powers Φⁱ (formed by repeated multiplication, as the one-step recursion would), so the rounding
 is that of the one-step recursion, not of an eigenvector basis. The products are BLAS matrix products, which is
-what makes this fast. A delay of a wheelset or a tap of a hold is one window of the one padded signal: L columns
-of X, no copy of the record.
+what makes this fast. The inputs are windows of one zero-padded copy of the signal, each read as a strided view:
+a wheelset's delay has a window of its own (L columns of X), a hold's neighbouring taps share one (L + their span).
 """
 
 from __future__ import annotations
