@@ -24,9 +24,9 @@ import numpy as np
 __all__ = ["run"]
 
 #: samples per block L. The output product costs (states + inputs·L) multiply-adds per output and sample, the
-#: recursion of the starting states a few small products per block; 16 was the fastest for the quarter car's
-#: closed loop (benchmarks/bench_simulate.py: 8, 12, 24 and 32 were 15–30 % slower) and as fast as 8 for the side
-#: view.
+#: recursion of the starting states a few small products per block. 16 was the fastest measured (simulate of
+#: benchmarks/bench_simulate.py and bench_side_view.py): 12 and 24 are up to 5 % slower for the quarter car and
+#: 15–20 % for the side view, 8 10–15 % and 4 50 % slower for both.
 BLOCK = 16
 #: blocks of blocks in the recursion of the starting states, and the count of steps left to a plain loop
 _OUTER = 16
@@ -126,14 +126,15 @@ def run(phi: np.ndarray, gamma: np.ndarray, C: np.ndarray, D: np.ndarray, signal
                                                                      writeable=False))
         first += width
     P = _powers(phi, L)
-    markov = np.einsum("ks,msn,nj->mjk", C, P[:L], gamma)                   # C Φᵐ Γ_j: [lag, input, output]
+    CP = C @ P[:L]                                                            # C Φⁱ: [i, output, state]
+    markov = (CP @ gamma).transpose(0, 2, 1)                                  # C Φᵐ Γ_j: [lag, input, output]
     lag, below = _lags(L)
     W = np.zeros((p, X.shape[1], L))
-    W[:, :n, :] = np.einsum("ks,isn->kni", C, P[:L])                          # C Φⁱ on the starting state
+    W[:, :n, :] = CP.transpose(1, 2, 0)                                       # on the starting state
     contribution = np.where(below[None, None], markov[lag].transpose(2, 3, 0, 1), 0.0)   # [input, output, l, i]
     contribution[:, :, np.arange(L), np.arange(L)] += D.T[:, :, None]
     drive_of = np.zeros((X.shape[1] - n, n))
-    steps = np.einsum("lsn,nj->jls", P[L - 1::-1][:L], gamma)                 # Φ^{L−1−l} Γ_j: [input, l, state]
+    steps = (P[L - 1::-1][:L] @ gamma).transpose(2, 0, 1)                     # Φ^{L−1−l} Γ_j: [input, l, state]
     for j, c in enumerate(column):
         W[:, n + c:n + c + L, :] += contribution[j]
         drive_of[c:c + L] += steps[j]
