@@ -24,9 +24,9 @@ import numpy as np
 __all__ = ["run"]
 
 #: samples per block L. The output product costs (states + inputs·L) multiply-adds per output and sample, the
-#: recursion of the starting states a few small products per block. 16 was the fastest measured (simulate of
-#: benchmarks/bench_simulate.py and bench_side_view.py): 12 and 24 are up to 5 % slower for the quarter car and
-#: 15–20 % for the side view, 8 10–15 % and 4 50 % slower for both.
+#: recursion of the starting states a few small products per block. Of the lengths 4 to 32, 16 was as fast as or
+#: faster than every other for both the quarter car and the side view (simulate of benchmarks/bench_simulate.py and
+#: bench_side_view.py, repeated: the machine's noise is 10–30 %); 4 was 50 % slower.
 BLOCK = 16
 #: blocks of blocks in the recursion of the starting states, and the count of steps left to a plain loop
 _OUTER = 16
@@ -99,7 +99,7 @@ def _windows(taps: np.ndarray, L: int) -> tuple[np.ndarray, np.ndarray, np.ndarr
 
 def run(phi: np.ndarray, gamma: np.ndarray, C: np.ndarray, D: np.ndarray, signal: np.ndarray,
         taps: np.ndarray | None = None, samples: int | None = None, x0: np.ndarray | None = None) -> np.ndarray:
-    """Outputs ``y`` (outputs x ``samples``) of ``x[k+1] = Φ x[k] + Σ_j Γ_j signal[k + taps[j]]``, ``y[k] = C x[k]
+    """Outputs ``y`` (outputs x ``samples``, a view of a sample-major array) of ``x[k+1] = Φ x[k] + Σ_j Γ_j signal[k + taps[j]]``, ``y[k] = C x[k]
     + Σ_j D_j signal[k + taps[j]]``, ``x[0] = x0`` (zero by default): input j reads ``signal`` at the fixed offset
     ``taps[j]`` (one input, ``taps = [0]``, by default), ``signal`` being zero outside its samples; ``samples``
     defaults to its length.
@@ -139,6 +139,7 @@ def run(phi: np.ndarray, gamma: np.ndarray, C: np.ndarray, D: np.ndarray, signal
         W[:, n + c:n + c + L, :] += contribution[j]
         drive_of[c:c + L] += steps[j]
     X[:, :n] = _starts(P[L], X[:, n:] @ drive_of, np.zeros(n) if x0 is None else np.asarray(x0, dtype=float))
-    y = np.empty((p, blocks, L))
-    np.matmul(X, W, out=y)
-    return y.reshape(p, blocks * L)[:, :samples]
+    # one product for every output of every block, sample by sample in memory ([block, i, output]): a single wide
+    # product runs 1.2–1.5 times faster than one narrow product per output; each output is a strided row of the view
+    y = X @ np.ascontiguousarray(W.transpose(1, 2, 0)).reshape(X.shape[1], L * p)
+    return y.reshape(blocks * L, p)[:samples].T
