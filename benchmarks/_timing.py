@@ -21,7 +21,8 @@ def median_seconds(call: Callable[[], object], repeats: int, warmup: int = 1) ->
 
 def output_product_seconds(states: int, outputs: int, inputs: int, samples: int) -> float:
     """Median time [s] of the blocked recursion's output product alone (:mod:`railsusp_nb.core.blocked`) on random
-    arrays of its sizes: every block's starting state and input windows times the block's output matrices."""
+    arrays of its sizes: every block's starting state and input windows (one window of L samples per input) times
+    the matrix of every output at every sample of a block."""
     import numpy as np
 
     from railsusp_nb.core.blocked import BLOCK
@@ -29,6 +30,6 @@ def output_product_seconds(states: int, outputs: int, inputs: int, samples: int)
     rng = np.random.default_rng(0)
     blocks = -(-samples // BLOCK)
     X = rng.normal(size=(blocks, states + inputs * BLOCK))
-    W = rng.normal(size=(outputs, X.shape[1], BLOCK))
-    Y = np.empty((outputs, blocks, BLOCK))
+    W = rng.normal(size=(X.shape[1], BLOCK * outputs))
+    Y = np.empty((blocks, BLOCK * outputs))
     return median_seconds(lambda: np.matmul(X, W, out=Y), repeats=21)
