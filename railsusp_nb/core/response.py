@@ -154,9 +154,10 @@ def simulate(system: LinearModel, t: np.ndarray, zd_t: np.ndarray, *, speed: flo
     return Response(t=t, y={name: y[k] for k, name in enumerate(system.outputs)})
 
 
-def _rails(system: LinearModel) -> np.ndarray | None:
-    """The track state of each disturbance, in disturbance order, when every disturbance is a rail velocity that only
-    its own track state integrates (module docstring) and the other states' A is regular; else None."""
+def _rails(system: LinearModel) -> tuple[np.ndarray, np.ndarray] | None:
+    """The track state of each disturbance, in disturbance order, and the other (vehicle) states, when every
+    disturbance is a rail velocity that only its own track state integrates (module docstring) and the vehicle's A is
+    regular; else None."""
     if len(system.tracks) != len(system.disturbances):
         return None
     rails = np.array([system.state_index(system.tracks[d]) for d in system.disturbances], dtype=int)
@@ -164,19 +165,19 @@ def _rails(system: LinearModel) -> np.ndarray | None:
     if (system.A[rails].any() or not np.array_equal(system.G[rails], np.eye(rails.size))
             or np.linalg.cond(system.A[np.ix_(vehicle, vehicle)]) >= 1e12):
         return None
-    return rails
+    return rails, vehicle
 
 
 def _outputs(system: LinearModel, v: np.ndarray, dt: float, shifts: np.ndarray) -> np.ndarray:
     """Every output of ``system`` (rows x samples) from rest on level rails, disturbance j being ``v`` [m/s] delayed
     by ``shifts[j]`` samples of ``dt`` [s]: with the rails apart (module docstring) when they can be, else whole."""
-    rails = _rails(system)
-    if rails is None:
+    split = _rails(system)
+    if split is None:
         _check_step(system.A, dt, "this system")
         phi, gamma = _discretise(system.A, system.G, dt)
         C = system.C
     else:
-        vehicle = np.setdiff1d(np.arange(len(system.states)), rails)
+        rails, vehicle = split
         A = system.A[np.ix_(vehicle, vehicle)]
         _check_step(A, dt, "this system")
         static = -np.linalg.solve(A, system.A[np.ix_(vehicle, rails)])      # S: x_v = x̃ + S z
