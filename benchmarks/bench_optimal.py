@@ -9,26 +9,23 @@ one writes with the library calls. Ours: Newton on the exact derivatives of the 
 (core/lq.py). Also one evaluation (Riccati solution and covariance) on its own, which separates the cost per
 evaluation from the number of evaluations. Medians of repeats.
 
-BLAS runs single-threaded on both sides: these are small products, threads only contend on a shared machine.
+No thread variable is set: the package limits its own BLAS threads (railsusp_nb.core.threads); each of our timings
+is printed beside the same forced single-threaded, and each baseline is timed at its best of one thread and the default.
 """
 
 from __future__ import annotations
 
-import os
+import math
 
-os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
-os.environ.setdefault("OMP_NUM_THREADS", "1")
+import control
+import numpy as np
+from scipy import linalg, optimize
 
-import math  # noqa: E402
-
-import control  # noqa: E402
-import numpy as np  # noqa: E402
-from scipy import linalg, optimize  # noqa: E402
-
-import railsusp_nb as rs  # noqa: E402
-from _timing import median_seconds  # noqa: E402
-from railsusp_nb.core.lq import evaluate  # noqa: E402
-from railsusp_nb.core.optimal import _start, h2_problem  # noqa: E402
+import railsusp_nb as rs
+from _timing import baseline_seconds, median_seconds, threads_row
+from railsusp_nb.core.lq import evaluate
+from railsusp_nb.core.optimal import _start, h2_problem
+from railsusp_nb.core.threads import single_threaded
 
 TRACK = rs.RandomTrack(2.5e-7, 31.0)
 DEFL = rs.ride_quality(rs.MK3, rs.Skyhook(30e3), TRACK).defl
@@ -66,13 +63,14 @@ def main() -> None:
     ours = rs.h2_bound(rs.MK3, TRACK, DEFL).acc
     base = baseline_bound(DEFL)
     print(f"agreement: bound acceleration {ours:.12g} m/s^2, baseline {base:.12g} (relative {abs(ours / base - 1):.1e})")
-    one = median_seconds(lambda: rs.h2_bound(rs.MK3, TRACK, DEFL), 101)
+    print("one h2_bound, one budget (target <= 20 ms)")
+    one = threads_row("design plant cached", lambda: rs.h2_bound(rs.MK3, TRACK, DEFL), 101)
     cold = median_seconds(cold_bound, 51)
-    one_base = median_seconds(lambda: baseline_bound(DEFL), 11)
-    print(f"one h2_bound, one budget: {1e3 * one:.2f} ms (design plant cached), {1e3 * cold:.2f} ms (assembled "
-          f"anew) (target <= 20 ms); baseline {1e3 * one_base:.1f} ms; ratio baseline/ours {one_base / one:.1f}")
+    one_base = baseline_seconds(lambda: baseline_bound(DEFL), 11)
+    print(f"  {1e3 * cold:.2f} ms with the design plant assembled anew; baseline {1e3 * one_base:.1f} ms (at its best of "
+          f"1 and default threads); ratio baseline/ours {one_base / one:.1f}")
     front = median_seconds(lambda: rs.bound_front(rs.MK3, TRACK, FRONT), 11)
-    front_base = median_seconds(lambda: [baseline_bound(d) for d in FRONT], 3)
+    front_base = baseline_seconds(lambda: [baseline_bound(d) for d in FRONT], 3)
     print(f"front of {FRONT.size} budgets: {1e3 * front:.1f} ms (target <= 1000 ms); baseline {1e3 * front_base:.1f} "
           f"ms; ratio baseline/ours {front_base / front:.1f}")
     problem = h2_problem(rs.MK3, TRACK, None, False, False)
@@ -85,8 +83,8 @@ def main() -> None:
         K, _, _ = control.lqr(A, B, Q, np.array([[da * da]]), (ca * da)[:, None])
         linalg.solve_continuous_lyapunov(A - B @ K, -problem.W * np.outer(g, g))
 
-    single = median_seconds(lambda: evaluate(problem, lam), 201)
-    single_base = median_seconds(library_evaluation, 51)
+    single = median_seconds(single_threaded(lambda: evaluate(problem, lam)), 201)   # as h2_bound runs it
+    single_base = baseline_seconds(library_evaluation, 51)
     print(f"one evaluation (Riccati + covariance; ours also the Hessian): {1e6 * single:.0f} us; control.lqr + "
           f"scipy Lyapunov {1e6 * single_base:.0f} us; ratio {single_base / single:.1f}")
     weighted = median_seconds(lambda: rs.h2_bound(rs.MK3, TRACK, DEFL, 3e3, "Wb"), 11)

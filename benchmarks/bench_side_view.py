@@ -12,31 +12,27 @@ Baselines:
 
 For simulate the script also times the blocked recursion's output product alone, on arrays of the same sizes, to
 show where the time goes.
-BLAS runs single-threaded on both sides: small products, where threads only contend on a shared machine.
+No thread variable is set: the package limits its own BLAS threads (railsusp_nb.core.threads); each of our timings
+is printed beside the same forced single-threaded, and each baseline is timed at its best of one thread and the default.
 """
 
 from __future__ import annotations
 
-import os
+import io
 
-os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
-os.environ.setdefault("OMP_NUM_THREADS", "1")
-
-import io  # noqa: E402
-
-import matplotlib  # noqa: E402
+import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from scipy import signal  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
+from scipy import signal
 
-import railsusp_nb as rs  # noqa: E402
-from _timing import median_seconds, output_product_seconds  # noqa: E402
-from railsusp_nb.core.delayed_spectrum import spectral_variances  # noqa: E402
-from railsusp_nb.core.stationary import delayed_relative  # noqa: E402
-from railsusp_nb.core.wheelbase import wheelset_delays, whole_sample_shifts  # noqa: E402
-from railsusp_nb.present.coach_widgets import CoachPanel  # noqa: E402
+import railsusp_nb as rs
+from _timing import baseline_seconds, median_seconds, output_product_seconds, threads_row
+from railsusp_nb.core.delayed_spectrum import spectral_variances
+from railsusp_nb.core.stationary import delayed_relative
+from railsusp_nb.core.wheelbase import wheelset_delays, whole_sample_shifts
+from railsusp_nb.present.coach_widgets import CoachPanel
 
 TRACK = rs.RandomTrack(2.5e-7, 31.0)
 
@@ -46,8 +42,10 @@ def design_point() -> None:
     for name, params in (("MK3_COACH", rs.MK3_COACH), ("MANCHESTER_BENCHMARK", rs.MANCHESTER_BENCHMARK)):
         plant = rs.side_view(params)
         gains = iter(np.linspace(20e3, 60e3, 100_000))
-        ride = median_seconds(lambda: rs.ride_quality(params, rs.Skyhook(next(gains), 0.1, 0.7), TRACK),
-                              repeats=401, warmup=10)
+        print(f"  {name}:")
+        ride = threads_row("  ride_quality (7 r.m.s.: 3 positions, 2 deflections, 2 forces)",
+                           lambda: rs.ride_quality(params, rs.Skyhook(next(gains), 0.1, 0.7), TRACK),
+                           repeats=401, warmup=10, width=66)
 
         def every_output():
             return rs.stationary_rms(rs.close_loop(plant, rs.Skyhook(next(gains), 0.1, 0.7)), TRACK)
@@ -62,9 +60,8 @@ def design_point() -> None:
             return spectral_variances(delayed_relative(system), wheelset_delays(system, TRACK.speed), TRACK.intensity,
                                       rows)
 
-        base = median_seconds(quadrature, repeats=7)
-        print(f"  {name}:")
-        print(f"    ride_quality (7 r.m.s.: 3 positions, 2 deflections, 2 forces)   {1e3 * ride:8.3f} ms  (target <= 5)")
+        base = baseline_seconds(quadrature, repeats=7)
+        print(f"    {'the design point target':64s} {'<= 5':>8s} ms")
         print(f"    close_loop + stationary_rms of all {count} finite outputs          {1e3 * everything:8.3f} ms")
         print(f"    the same 7 by quadrature of the spectrum                        {1e3 * base:8.1f} ms")
         print(f"    ratio quadrature / ride_quality                                 {base / ride:8.0f}")
@@ -73,7 +70,9 @@ def design_point() -> None:
 def panel_update() -> None:
     panel = CoachPanel(rs.MK3_COACH, TRACK)
     values = iter(np.tile([40.0, 35.0, 45.0, 30.0], 20))
-    update = median_seconds(lambda: setattr(panel.c_bounce, "value", next(values)), repeats=21, warmup=2)
+    print("coach panel update (compute with exact delays + redraw on Agg + PNG), medians")
+    update = threads_row("c_bounce slider release, lines moved in place (target <= 100)",
+                         lambda: setattr(panel.c_bounce, "value", next(values)), repeats=21, warmup=2, width=64)
     speeds = iter(np.tile([40.0, 31.0, 55.0, 25.0], 20))
     speed_update = median_seconds(lambda: setattr(panel.speed, "value", next(speeds)), repeats=11, warmup=1)
     f = panel.f
@@ -94,11 +93,9 @@ def panel_update() -> None:
         fig.savefig(io.BytesIO(), format="png")
         plt.close(fig)
 
-    base = median_seconds(replot, repeats=11)
-    print("coach panel update (compute with exact delays + redraw on Agg + PNG), medians")
-    for label, seconds in (("c_bounce slider release, lines moved in place (target <= 100)", update),
-                           ("speed slider release (the passive coach too)", speed_update),
-                           ("the same re-plotted from scratch with pyplot", base)):
+    base = baseline_seconds(replot, repeats=11)
+    for label, seconds in (("speed slider release (the passive coach too)", speed_update),
+                           ("the c_bounce update re-plotted from scratch with pyplot", base)):
         print(f"  {label:64s} {1e3 * seconds:8.1f} ms")
     print(f"  {'ratio baseline / ours':64s} {base / update:8.1f}")
 
@@ -119,14 +116,15 @@ def simulate_against_lsim() -> None:
         for j, n in enumerate(shifts):
             U[n:, j] = v[:t.size - n]
         model = signal.StateSpace(system.A, system.G, system.C, system.H)
-        ours = median_seconds(lambda: rs.simulate(system, t, v, speed=speed), repeats=21, warmup=2)
-        base = median_seconds(lambda: signal.lsim(model, U, t, interp=False), repeats=3)
+        print(f"  {name}: {len(system.states)} states, {len(system.outputs)} outputs")
+        ours = threads_row("  railsusp_nb.simulate", lambda: rs.simulate(system, t, v, speed=speed), repeats=21,
+                           warmup=2, width=34)
+        base = baseline_seconds(lambda: signal.lsim(model, U, t, interp=False), repeats=3)
         y, (_, y_ref, _) = rs.simulate(system, t, v, speed=speed), signal.lsim(model, U, t, interp=False)
         worst = max(np.abs(y[n] - y_ref[:, k]).max() / np.abs(y_ref[:, k]).max()
                     for k, n in enumerate(system.outputs) if np.abs(y_ref[:, k]).max() > 0)
-        print(f"  {name}: {len(system.states)} states, {len(system.outputs)} outputs")
-        print(f"    railsusp_nb.simulate            {1e3 * ours:8.2f} ms (median of 21)")
-        print(f"    scipy.signal.lsim               {1e3 * base:8.1f} ms (median of 3)")
+        print(f"    scipy.signal.lsim               {1e3 * base:8.1f} ms (median of 3, at its best of 1 and default "
+              "threads)")
         print(f"    speed-up                        {base / ours:8.1f} x  (target >= 50)")
         print(f"    largest difference / peak       {worst:8.1e}")
         rails = len(system.tracks)

@@ -11,30 +11,26 @@ Baselines:
 * map: ``railsusp_nb.ride_quality`` + ``railsusp_nb.gradient_peak`` at every point;
 * widget: the figure redrawn from scratch with pyplot and saved as PNG.
 
-BLAS runs single-threaded on both sides: these are small products, threads only contend on a shared machine.
+No thread variable is set: the package limits its own BLAS threads (railsusp_nb.core.threads); each of our timings
+is printed beside the same forced single-threaded, and each baseline is timed at its best of one thread and the default.
 """
 
 from __future__ import annotations
 
-import os
+import io
+import math
+import warnings
 
-os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
-os.environ.setdefault("OMP_NUM_THREADS", "1")
-
-import io  # noqa: E402
-import math  # noqa: E402
-import warnings  # noqa: E402
-
-import matplotlib  # noqa: E402
+import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from scipy import linalg, signal  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
+from scipy import linalg, signal
 
-import railsusp_nb as rs  # noqa: E402
-from _timing import median_seconds  # noqa: E402
-from railsusp_nb.present.widgets import SkyhookPanel  # noqa: E402
+import railsusp_nb as rs
+from _timing import baseline_seconds, median_seconds, threads_row
+from railsusp_nb.present.widgets import SkyhookPanel
 
 TRACK = rs.RandomTrack(2.5e-7, 31.0)
 P = rs.MK3
@@ -74,19 +70,20 @@ def main() -> None:
     assert np.allclose(base, [ours.acc, ours.defl, ours.force], rtol=1e-9), (base, ours)
 
     # a new gain on every call, as from a slider: nothing of the closed loop can come from a cache
-    gains = iter(np.linspace(20e3, 60e3, 5000))
-    point = median_seconds(lambda: rs.ride_quality(P, rs.Skyhook(next(gains), 0.1, 0.7), TRACK), repeats=2001,
-                           warmup=50)
-    base_gains = iter(np.linspace(20e3, 60e3, 5000))
-    point_base = median_seconds(lambda: scipy_design_point(next(base_gains), 0.1), repeats=2001, warmup=50)
+    gains = iter(np.linspace(20e3, 60e3, 10_000))
     print("one design point (acc, defl, force r.m.s.), a new c_sky on each call")
-    print(f"  railsusp_nb.ride_quality                 {1e3 * point:8.3f} ms (median of 2001)")
-    print(f"  hand-built loop + solve_continuous_lyap. {1e3 * point_base:8.3f} ms (median of 2001)")
+    point = threads_row("railsusp_nb.ride_quality",
+                        lambda: rs.ride_quality(P, rs.Skyhook(next(gains), 0.1, 0.7), TRACK), repeats=2001, warmup=50)
+    base_gains = iter(np.linspace(20e3, 60e3, 10_000))
+    point_base = baseline_seconds(lambda: scipy_design_point(next(base_gains), 0.1), repeats=2001, warmup=50)
+    print(f"  hand-built loop + solve_continuous_lyap. {1e3 * point_base:8.3f} ms (median of 2001, at its best of 1 and "
+          "default threads)")
     print(f"  ratio baseline / ours                    {point_base / point:8.2f}   (target > 1, aim 2)")
 
     c = np.linspace(0.0, 300e3, 100)
     f = np.logspace(np.log10(0.005), 0.0, 40)
-    grid = median_seconds(lambda: rs.sweep(P, TRACK, c_sky=c, fc=f), repeats=5)
+    print("2-D map, 100 c_sky x 40 fc: random-track r.m.s. and gradient peak per point")
+    grid = threads_row("railsusp_nb.sweep", lambda: rs.sweep(P, TRACK, c_sky=c, fc=f), repeats=5)
     result = rs.sweep(P, TRACK, c_sky=c, fc=f)
     sample = [i for i in range(c.size * f.size) if result.stable[i]][::40]          # 100 stable points
 
@@ -97,15 +94,15 @@ def main() -> None:
             rs.gradient_peak(P, controller, TRACK)
 
     per_point = median_seconds(loop, repeats=3, warmup=1) / len(sample)
-    print("2-D map, 100 c_sky x 40 fc: random-track r.m.s. and gradient peak per point")
-    print(f"  railsusp_nb.sweep                        {grid:8.3f} s (median of 5)")
     print(f"  ride_quality + gradient_peak per point   {c.size * f.size * per_point:8.3f} s "
           f"({len(sample)} stable points timed, scaled to {c.size * f.size})")
     print(f"  ratio baseline / ours                    {c.size * f.size * per_point / grid:8.1f}   (target >= 20)")
 
     panel = SkyhookPanel(P, TRACK, c_sky=30e3, fc=0.1)
-    values = iter(np.tile([40.0, 35.0, 45.0, 30.0], 10))
-    update = median_seconds(lambda: setattr(panel.c_sky, "value", next(values)), repeats=21, warmup=2)
+    values = iter(np.tile([40.0, 35.0, 45.0, 30.0], 20))
+    print("widget update: c_sky slider release (compute + redraw on Agg + PNG)")
+    update = threads_row("SkyhookPanel, lines moved in place", lambda: setattr(panel.c_sky, "value", next(values)),
+                         repeats=21, warmup=2)
 
     # freqresp converts the baseline's state space to a transfer function and warns that its coefficients are
     # ill-conditioned: the very problem the package avoids; the warning is expected here
@@ -125,10 +122,9 @@ def main() -> None:
         fig.savefig(io.BytesIO(), format="png")
         plt.close(fig)
 
-    replot_time = median_seconds(replot, repeats=11)
-    print("widget update: c_sky slider release (compute + redraw on Agg + PNG)")
-    print(f"  SkyhookPanel, lines moved in place       {1e3 * update:8.1f} ms (median of 21)")
-    print(f"  scipy + pyplot re-plot from scratch      {1e3 * replot_time:8.1f} ms (median of 11)")
+    replot_time = baseline_seconds(replot, repeats=11)
+    print(f"  scipy + pyplot re-plot from scratch      {1e3 * replot_time:8.1f} ms (median of 11, at its best of 1 and "
+          "default threads)")
     print(f"  ratio baseline / ours                    {replot_time / update:8.1f}")
 
 

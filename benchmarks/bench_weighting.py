@@ -6,21 +6,17 @@ Run: .venv/bin/python benchmarks/bench_weighting.py   (prints both medians and t
 Both run the analog filter's exact recursion in blocks of samples as matrix products (railsusp_nb.core.blocked); the
 spline reads six taps of its B-spline coefficients per step (six input windows) after the spline prefilter, the
 zero-order hold one sample: the spline is expected to be several times slower, and both weight an hour of 1 kHz
-samples in well under a second. BLAS runs single-threaded on both sides.
+samples in well under a second. No thread variable is set: the package limits its own BLAS threads; the former
+method, a private kernel, is timed at its best of one thread and the default.
 """
 
 from __future__ import annotations
 
-import os
+import numpy as np
 
-os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
-os.environ.setdefault("OMP_NUM_THREADS", "1")
-
-import numpy as np  # noqa: E402
-
-import railsusp_nb as rs  # noqa: E402
-from _timing import median_seconds  # noqa: E402
-from railsusp_nb.core.response import zoh_filter  # noqa: E402
+import railsusp_nb as rs
+from _timing import baseline_seconds, median_seconds
+from railsusp_nb.core.response import zoh_filter
 
 
 def main() -> None:
@@ -29,7 +25,7 @@ def main() -> None:
     a[0] = 0.0
     A, B, C, _ = rs.weighting_filter("Wb")
     ours = median_seconds(lambda: rs.weight_signal(a, t, "Wb"), repeats=7)
-    baseline = median_seconds(lambda: zoh_filter(A, B[:, 0], C, a, 1e-3), repeats=7)
+    baseline = baseline_seconds(lambda: zoh_filter(A, B[:, 0], C, a, 1e-3), repeats=7)
     print(f"600 s at 1 kHz ({t.size} samples), W_b")
     print(f"  weight_signal (quintic spline)        {1e3 * ours:8.1f} ms (median of 7)")
     print(f"  former method (zero-order hold)       {1e3 * baseline:8.1f} ms (median of 7)")

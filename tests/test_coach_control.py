@@ -86,8 +86,12 @@ def test_comfort_weighting_on_the_coach_reduces_to_the_quarter_cars_without_dela
     quarter = rs.close_loop(rs.quarter_car(rs.MK3), controller)
     ref = rs.weighted_rms(quarter, TRACK, weighting, "zdd_v")
     for name in ("zdd_c", "zdd_front", "zdd_rear"):
-        # 1e-9: the reduction's bound (measured 1e-11 with the lag beside the filter's fast poles)
-        assert rs.weighted_rms(coach, TRACK, weighting, name) == pytest.approx(ref, rel=1e-9), name
+        # Equal in exact arithmetic. Each side is a backward-stable (balanced) Lyapunov solution of condition
+        # max|λ|/min|Re λ| <= 1.4e3 (the W_b filter's 100 Hz poles beside the skyhook filter's 0.07 Hz decay): a
+        # relative error of order κ·eps = 3e-13 per side, times the dimension (up to 26 states) for its accumulation
+        # in c P cᵀ, about 1e-11; 1e-10 leaves a factor 10. Measured under the Haswell, Sandybridge and Prescott
+        # kernels: at most 1.8e-12.
+        assert rs.weighted_rms(coach, TRACK, weighting, name) == pytest.approx(ref, rel=1e-10), name
 
 
 def test_weighted_comfort_at_the_ends_agrees_with_the_quadrature():

@@ -25,6 +25,7 @@ from scipy import optimize
 
 from . import _checks
 from .model import LinearModel
+from .threads import single_threaded
 from .track import RandomTrack
 from .wheelbase import wheelset_delays
 
@@ -135,6 +136,7 @@ def _assign(share: np.ndarray, demand: np.ndarray, capacity: np.ndarray) -> np.n
     return result.x[:x].reshape(n_entries, n_owners).argmax(axis=1)
 
 
+@single_threaded
 def modes(model: LinearModel) -> list[Mode]:
     """Modes of ``model`` sorted by natural frequency (rigid modes first); one entry per complex-conjugate pair,
     each named after the owner it lives in (module docstring).
@@ -202,6 +204,7 @@ def _source_columns(model: LinearModel, source: str) -> tuple[np.ndarray, np.nda
                      f"{model.inputs + model.disturbances}")
 
 
+@single_threaded
 def frequency_response(model: LinearModel, output: str, source: str, f_hz: object) -> np.ndarray:
     """Complex frequency response of ``output`` to ``source`` (an input or a disturbance name) at ``f_hz`` [Hz]
     (finite, > 0; an array of any shape, or a scalar): ``H(jω) = C (jωI − A)⁻¹ b + d`` with ``b``, ``d`` the column
@@ -220,6 +223,7 @@ def frequency_response(model: LinearModel, output: str, source: str, f_hz: objec
     return response.reshape(np.shape(f_hz))
 
 
+@single_threaded
 def track_response(system: LinearModel, output: str, f_hz: object, speed: float) -> np.ndarray:
     """Complex frequency response of ``output`` to the leading wheelset's track velocity for a system on several
     wheelsets running front first at ``speed`` [m/s]: Σ_j H_j(j2πf) e^{−j2πfτ_j}, H_j the response to wheelset j's
@@ -243,6 +247,7 @@ def track_response(system: LinearModel, output: str, f_hz: object, speed: float)
     return response.reshape(np.shape(f_hz))
 
 
+@single_threaded
 def output_psd(system: LinearModel, track: RandomTrack, output: str, f_hz: object) -> np.ndarray:
     """One-sided PSD of ``output`` on the random ``track`` at ``f_hz`` > 0 [Hz]: |H(j2πf)|² S_ż, in (unit)²/Hz, for
     a system driven by one track velocity; for a system on several wheelsets |T(j2πf)|² S_ż with T the response to

@@ -22,6 +22,7 @@ from .control import Controller, close_loop
 from .model import LinearModel, side_view
 from .response import Response, max_time_step, simulate
 from .stationary import stationary_rms
+from .threads import single_threaded
 from .track import RandomTrack, gradient_velocity
 from .units import G_STANDARD
 from .wheelbase import delay_step
@@ -83,6 +84,7 @@ def _system(params: CoachParams, controller: Controller | None) -> LinearModel:
     return plant if controller is None else close_loop(plant, controller)
 
 
+@single_threaded
 def coach_ride_quality(params: CoachParams, controller: Controller | None = None,
                        track: RandomTrack = RandomTrack(), weighting: str | None = None) -> CoachRideQuality:
     """Ride quality of the coach ``params`` under ``controller`` (``None`` = passive; e.g.
@@ -104,6 +106,7 @@ def coach_ride_quality(params: CoachParams, controller: Controller | None = None
     return CoachRideQuality(*(rms[name] for name in names), weighting=weighting)
 
 
+@single_threaded
 def gradient_entry(params: CoachParams, controller: Controller | None = None, track: RandomTrack = RandomTrack(),
                    gradient: float = 0.01, accel_limit: float = 0.2, horizon: float = 30.0) -> Response:
     """The coach ``params`` under ``controller`` entering a gradient (:func:`railsusp_nb.gradient_velocity` from

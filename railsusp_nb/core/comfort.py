@@ -108,6 +108,7 @@ from .model import LinearModel
 from .response import Response
 from .sample_rate import sample_rate
 from .stationary import stationary_rms
+from .threads import single_threaded
 from .track import RandomTrack
 from .units import G_STANDARD
 
@@ -332,6 +333,7 @@ def weighted_system(system: LinearModel, weighting: str = "Wb", output: str = "z
     return series(system, _filter(name, output))
 
 
+@single_threaded
 def weighted_rms(system: LinearModel, track: RandomTrack, weighting: str = "Wb", output: str = "zdd_v") -> float:
     """Exact stationary r.m.s. of ``output`` of ``system`` weighted by ``weighting`` on ``track`` (covariance
     analysis of :func:`weighted_system`; no sampling), in the output's unit (m/s² for ``zdd_v``)."""
@@ -345,6 +347,7 @@ def _wz(weighted_rms_si: float) -> float:
     return float((math.sqrt(2.0) * 100.0 * weighted_rms_si) ** 0.3)
 
 
+@single_threaded
 def sperling_index(system: LinearModel, track: RandomTrack, output: str = "zdd_v") -> float:
     """Sperling's ride index W_z of the vertical acceleration ``output`` [m/s²] of ``system`` on ``track``, exactly:
     W_z = (√2 a_B)^0.3 with a_B the B-weighted r.m.s. in cm/s², by covariance analysis (module docstring).
@@ -380,6 +383,7 @@ def _held(name: str, dt: float, hold: str) -> HeldFilter:
     return held_filter(block.A, block.B, block.C, block.D, dt, hold)
 
 
+@single_threaded
 def weight_signal(acc: object, t: object = None, weighting: str = "Wb", *, fs: float | None = None,
                   hold: str = CHOSEN_HOLD) -> np.ndarray:
     """The sampled acceleration ``acc`` [m/s²] (a 1-D array of finite samples, at least 8) weighted by ``weighting``
@@ -434,6 +438,7 @@ class ComfortSeries:
         return 100.0 * self.rms / G_STANDARD
 
 
+@single_threaded
 def comfort_series(acc: Response | object, t: object = None, weighting: str = "Wb", window: float = 5.0,
                    output: str = "zdd_v", *, settle: float = 0.0, fs: float | None = None) -> ComfortSeries:
     """The continuous-comfort series of a sampled acceleration: weighted by ``weighting`` over the whole record

@@ -28,6 +28,7 @@ from . import _checks
 from .interconnect import feedback, interconnect, rename, series
 from .model import LinearModel
 from .stationary import delayed_relative, track_relative
+from .threads import single_threaded
 
 __all__ = ["Controller", "Skyhook", "close_loop", "first_order_lag", "actuator_stations", "station_law"]
 
@@ -196,6 +197,7 @@ def _realise(c_sky: float, fc: float | None, zeta: float, actuator_hz: float | N
     return series(skyhook_law(c_sky, fc, zeta, force="f_demand"), first_order_lag(actuator_hz))
 
 
+@single_threaded
 def close_loop(model: LinearModel, controller: Controller) -> LinearModel:
     """The plant ``model`` with ``controller`` closing the loop from the plant outputs it measures to the plant
     inputs it drives. The result has no inputs left, the plant's disturbances, the plant's states then the

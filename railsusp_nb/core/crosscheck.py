@@ -18,6 +18,7 @@ from .delayed_spectrum import spectral_variances
 from .model import LinearModel
 from .response import simulate
 from .stationary import delayed_relative, track_relative
+from .threads import single_threaded
 from .track import RandomTrack, time_grid
 from .wheelbase import wheelset_delays
 
@@ -42,6 +43,7 @@ def _stationary(system: LinearModel, outputs: tuple[str, ...], lift: np.ndarray 
     return outputs
 
 
+@single_threaded
 def rms_from_psd(system: LinearModel, track: RandomTrack, output: str, lift: np.ndarray | None = None) -> float:
     """sqrt(∫₀^∞ S_y(f) df) by adaptive quadrature (scipy ``quad``), split at the natural frequency of every mode
     so that no resonance peak is stepped over, with the tail above the last split integrated to infinity; for a
@@ -76,6 +78,7 @@ class SimulatedRms:
     stderr: float
 
 
+@single_threaded
 def rms_from_simulation(system: LinearModel, track: RandomTrack, outputs: str | tuple[str, ...],
                         duration: float = 2200.0, dt: float = 1e-3, seed: int = 2024, discard: float = 200.0,
                         batches: int = 40, lift: np.ndarray | None = None) -> dict[str, SimulatedRms]:

@@ -51,13 +51,14 @@ from scipy import linalg, optimize
 from . import _checks
 from .control import Controller, close_loop
 from .interconnect import interconnect, rename
+from .lq import evaluate
 from .model import LinearModel, quarter_car
 from .optimal import STATE_SIGNALS, _arguments, h2_bound, h2_problem
-from .lq import evaluate
 from .params import VehicleParams
 from .response import Response, simulate, uniform_step, zoh_filter
 from .ride import RIDE_OUTPUTS, RideQuality
-from .stationary import lyapunov_variances, track_relative
+from .stationary import track_relative
+from .threads import single_threaded
 from .track import RandomTrack
 from .units import G_STANDARD, RmsDisplay
 
@@ -131,6 +132,7 @@ class LQG:
         object.__setattr__(self, "recovery", _checks.non_negative("recovery", self.recovery, "N^2*s"))
 
     @functools.cached_property
+    @single_threaded
     def _gains(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         problem = h2_problem(self.params, self.track, None, False, False)
         K = evaluate(problem, np.array([self.q])).K
@@ -194,6 +196,7 @@ def with_sensor_noise(model: LinearModel, controller: Controller, noisy: tuple[s
     return closed
 
 
+@single_threaded
 def noisy_rms(system: LinearModel, track: RandomTrack, noise: Mapping[str, float],
               outputs: tuple[str, ...] = RIDE_OUTPUTS) -> dict[str, float]:
     """Exact stationary r.m.s. [SI] of ``outputs`` of ``system`` driven by ``track`` and by independent white noises
@@ -220,12 +223,13 @@ def noisy_rms(system: LinearModel, track: RandomTrack, noise: Mapping[str, float
                              "into it")
     rows = rel.C[[rel.outputs.index(n) for n in wanted]]
     keep = np.array([s not in system.tracks.values() for s in system.states])
-    variances = lyapunov_variances(rel.T, rel.Z, rel.g, rows, track.intensity)
+    variances = rel.variances(rows, track.intensity)
     for j in np.flatnonzero(densities > 0.0):
-        variances = variances + lyapunov_variances(rel.T, rel.Z, system.B[keep, j], rows, 0.5 * densities[j] ** 2)
+        variances = variances + rel.variances(rows, 0.5 * densities[j] ** 2, system.B[keep, j])
     return dict(zip(wanted, np.sqrt(variances).tolist()))
 
 
+@single_threaded
 def noisy_ride_quality(params: VehicleParams, controller: Controller, track: RandomTrack,
                        noise: SensorNoise = SensorNoise()) -> RideQuality:
     """:func:`railsusp_nb.ride_quality` of ``controller`` with ``noise`` on every measured signal it has a density
@@ -244,6 +248,7 @@ def noisy_ride_quality(params: VehicleParams, controller: Controller, track: Ran
     return RideQuality(acc=rms["zdd_v"], defl=rms["defl"], force=rms["f_act"])
 
 
+@single_threaded
 def simulate_with_noise(system: LinearModel, t: np.ndarray, zd_t: np.ndarray, inputs: Mapping[str, np.ndarray]
                         ) -> Response:
     """:func:`railsusp_nb.simulate` of ``system`` driven by the track velocity ``zd_t`` [m/s] and by the samples
@@ -264,6 +269,7 @@ def simulate_with_noise(system: LinearModel, t: np.ndarray, zd_t: np.ndarray, in
     return Response(t=response.t, y={name: y[k] for k, name in enumerate(system.outputs)})
 
 
+@single_threaded
 def lqg_at_deflection(params: VehicleParams, track: RandomTrack, defl_rms: float, noise: SensorNoise = SensorNoise(),
                       recovery: float = 0.0) -> LQG:
     """The :class:`LQG` whose closed loop, sensor noise included, has r.m.s. deflection ``defl_rms`` [m] on
@@ -311,6 +317,7 @@ class NoiseSweep(RmsDisplay):
     feasible: np.ndarray
 
 
+@single_threaded
 def noise_sweep(params: VehicleParams, track: RandomTrack, defl_rms: float, factors: object,
                 noise: SensorNoise = SensorNoise()) -> NoiseSweep:
     """:func:`lqg_at_deflection` at ``defl_rms`` [m] for ``noise`` scaled by each of ``factors`` (> 0, e.g. decades

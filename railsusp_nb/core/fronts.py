@@ -24,6 +24,7 @@ from .params import VehicleParams
 from .ride import ride_quality
 from .stationary import NotStableError
 from .sweep import sweep
+from .threads import single_threaded
 from .track import RandomTrack
 from .units import RmsDisplay
 
@@ -63,6 +64,7 @@ class BoundFront(RmsDisplay):
     force_rms: float | None
 
 
+@single_threaded
 def bound_front(params: VehicleParams, track: RandomTrack, defl_rms: object, force_rms: float | None = None,
                 weighting: str | None = None) -> BoundFront:
     """:func:`railsusp_nb.h2_bound` at every deflection budget of ``defl_rms`` [m] (a 1-D array of finite values
@@ -97,6 +99,7 @@ class SkyhookFront(RmsDisplay):
     weighting: str | None
 
 
+@single_threaded
 def skyhook_front(params: VehicleParams, track: RandomTrack, c_sky: object, fc: float | None = None,
                   zeta: float = 0.7, actuator_hz: float | None = None, weighting: str | None = None,
                   label: str = "") -> SkyhookFront:
@@ -121,6 +124,7 @@ def skyhook_front(params: VehicleParams, track: RandomTrack, c_sky: object, fc: 
                         force=t[:, 3], stable=t[:, 0].astype(bool), weighting=weighting)
 
 
+@single_threaded
 def skyhook_fronts(params: VehicleParams, track: RandomTrack, c_sky: object = np.linspace(0.0, 200e3, 41),
                    weighting: str | None = None) -> list[SkyhookFront]:
     """Every family of :data:`SKYHOOK_FAMILIES` over ``c_sky`` [N·s/m] (ζ = 0.7)."""
@@ -145,6 +149,7 @@ class Headline(RmsDisplay):
     ratio_equal_force: float | None
 
 
+@single_threaded
 def headline(params: VehicleParams, track: RandomTrack, weighting: str | None = None,
              skyhook: Skyhook = REFERENCE_SKYHOOK) -> tuple[Headline, Headline]:
     """The headline at the passive vehicle's deflection and at ``skyhook``'s: how many times lower the bound's

@@ -60,6 +60,7 @@ from .model import LinearModel, quarter_car
 from .params import VehicleParams
 from .ride import gradient_peak
 from .stationary import track_relative
+from .threads import single_threaded
 from .track import RandomTrack
 from .units import RmsDisplay
 
@@ -339,6 +340,7 @@ def _budgets(defl_rms: object, force_rms: object, weighting: str | None, integra
     return budgets
 
 
+@single_threaded
 def h2_bound(params: VehicleParams, track: RandomTrack, defl_rms: float, force_rms: float | None = None,
              weighting: str | None = None, defl_integral_rms: float | None = None) -> Bound:
     """The H2 bound (module docstring): the least r.m.s. body acceleration [m/s²] on ``track`` of the quarter car with
@@ -360,6 +362,7 @@ def h2_bound(params: VehicleParams, track: RandomTrack, defl_rms: float, force_r
     return _bound(params, track, _budgets(defl_rms, force_rms, weighting, defl_integral_rms), weighting)
 
 
+@single_threaded
 def least_deflection(params: VehicleParams, track: RandomTrack, force_rms: float) -> float:
     """The least r.m.s. secondary deflection [m] any causal controller that knows the state gets on ``track`` with
     r.m.s. force <= ``force_rms`` [N]: the edge of the deflection budgets feasible with that force."""
@@ -369,6 +372,7 @@ def least_deflection(params: VehicleParams, track: RandomTrack, force_rms: float
     return _least_deflection(h2_problem(params, track, None, False, True), force * force)
 
 
+@single_threaded
 def gradient_settled(params: VehicleParams, controller: Controller | None, track: RandomTrack = RandomTrack(),
                      gradient: float = 0.01) -> float:
     """The settled secondary deflection [m] on a constant climb of ``gradient`` at the speed of ``track``: the
@@ -382,6 +386,7 @@ def gradient_settled(params: VehicleParams, controller: Controller | None, track
     return -float(rel.C[rel.outputs.index("defl")] @ np.linalg.solve(rel.A, rel.g)) * gradient * track.speed
 
 
+@single_threaded
 def gradient_bound(params: VehicleParams, track: RandomTrack, defl_rms: float, peak: float,
                    force_rms: float | None = None, weighting: str | None = None, gradient: float = 0.01,
                    accel_limit: float = 0.2, horizon: float = 30.0) -> Bound:

@@ -25,6 +25,7 @@ from .delayed import DelayedForm
 from .delayed_spectrum import exact_factors, spectrum, transfer
 from .model import LinearModel
 from .stationary import delayed_relative, stationary_rms
+from .threads import single_threaded
 from .track import RandomTrack
 from .wheelbase import wheelset_delays
 
@@ -123,6 +124,7 @@ class PadeLesson:
     orders: tuple[PadeOrder, ...]
 
 
+@single_threaded
 def pade_lesson(system: LinearModel, track: RandomTrack, orders: tuple[int, ...] = (1, 2, 3, 4, 6, 8),
                 outputs: tuple[str, ...] = ("zdd_c", "zdd_front", "zdd_rear"), f_hz: object = None,
                 band_hz: float = 4.0) -> PadeLesson:

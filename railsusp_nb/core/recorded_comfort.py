@@ -55,6 +55,7 @@ from . import _checks
 from .comfort import ComfortSeries, _samples, _wz, comfort_series, weight_signal
 from .recording import AXES, Recording
 from .sample_rate import evaluated_band, sample_rate
+from .threads import single_threaded
 
 __all__ = ["EN12299_WEIGHTING", "SPERLING_FACTOR", "WINDOW_S", "MeanComfort", "mean_comfort", "sperling_index_sampled",
            "ComfortReport", "comfort_report"]
@@ -120,6 +121,7 @@ def _percentile_method(method: object) -> None:
         raise ValueError(f"method = {method!r} is not a numpy.percentile method ({error})") from None
 
 
+@single_threaded
 def mean_comfort(x: ComfortSeries | None = None, y: ComfortSeries | None = None, z: ComfortSeries | None = None,
                  method: str = "linear") -> MeanComfort:
     """EN 12299's mean comfort (standard method) from the continuous-comfort series of the axes recorded: ``x`` and
@@ -155,6 +157,7 @@ def mean_comfort(x: ComfortSeries | None = None, y: ComfortSeries | None = None,
                        method=method)
 
 
+@single_threaded
 def sperling_index_sampled(acc: object, t: object = None, axis: str = "z", settle: float = 0.0, *,
                            fs: float | None = None) -> float:
     """Sperling's W_z of the sampled acceleration ``acc`` [m/s²] on the grid ``t`` [s] (or at the rate ``fs`` [Hz])
@@ -206,6 +209,7 @@ class ComfortReport:
         return "\n".join(lines)
 
 
+@single_threaded
 def comfort_report(recording: Recording, settle: float = 0.0, method: str = "linear") -> ComfortReport:
     """The :class:`ComfortReport` of ``recording`` (any of the axes x, y, z), the first ``settle`` seconds left to
     the filters' start-up (the slowest transient, W_b's and W_d's 0.4 Hz high pass, decays as e^{−1.78 t}), the

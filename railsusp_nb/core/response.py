@@ -33,6 +33,7 @@ from scipy import linalg
 
 from . import _checks, blocked
 from .model import LinearModel
+from .threads import single_threaded
 from .wheelbase import wheelset_delays, whole_sample_shifts
 
 __all__ = ["Response", "simulate", "discretise", "max_time_step", "uniform_step", "zoh_filter"]
@@ -118,6 +119,7 @@ def _check_step(A: np.ndarray, dt: float, what: str) -> None:
                          "(a tenth of the period of its fastest mode)")
 
 
+@single_threaded
 def simulate(system: LinearModel, t: np.ndarray, zd_t: np.ndarray, *, speed: float | None = None) -> Response:
     """Response of ``system`` (starting at rest, track at 0) to the track velocity ``zd_t`` [m/s] sampled on
     the uniform grid ``t`` [s] and held between samples (zero-order hold, like ``scipy.signal.lsim(...,

@@ -6,8 +6,8 @@ deflection on the gradient transition.
 law has an algebraic loop (the ideal law measures ż_v, which has no feedthrough; the practical filter and the
 actuator lag are strictly proper), so in track-relative coordinates A(c) = A₀ + c·(A₁ − A₀), and likewise g and
 the output rows. The two loops at c = 0 and c = 1 are built once per (vehicle, f_c, ζ, actuator) by the general
-interconnection; a new gain then costs two small matrix sums, one real Schur decomposition and one triangular
-Sylvester solve (:func:`railsusp_nb.core.stationary.lyapunov_variances`) — no model assembly, no validation of
+interconnection; a new gain then costs two small matrix sums, one balanced real Schur decomposition
+(:func:`railsusp_nb.core.stationary.balanced_schur`) and one triangular Sylvester solve (:func:`railsusp_nb.core.stationary.lyapunov_variances`) — no model assembly, no validation of
 matrices already checked.
 """
 
@@ -18,7 +18,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.linalg import lapack
 
 from . import _checks
 from .coach_params import CoachParams
@@ -29,7 +28,8 @@ from .control import Controller, Skyhook, close_loop
 from .model import LinearModel, quarter_car
 from .params import VehicleParams
 from .response import max_time_step, simulate
-from .stationary import NotStableError, lyapunov_variances, stable, stationary_rms, track_relative
+from .stationary import NotStableError, balanced_schur, lyapunov_variances, stable, stationary_rms, track_relative
+from .threads import single_threaded
 from .track import RandomTrack, gradient_velocity, time_grid
 from .units import RmsDisplay
 
@@ -71,6 +71,7 @@ def _relative_rows(system: LinearModel, outputs: tuple[str, ...]) -> tuple[np.nd
     return rel.A, rel.g, rel.C[[rel.outputs.index(n) for n in outputs]]
 
 
+@single_threaded
 @functools.lru_cache(maxsize=256)
 def skyhook_design(params: VehicleParams, fc: float | None, zeta: float, actuator_hz: float | None
                    ) -> SkyhookDesign:
@@ -85,25 +86,21 @@ def skyhook_design(params: VehicleParams, fc: float | None, zeta: float, actuato
     return SkyhookDesign(*arrays, outputs=RIDE_OUTPUTS)
 
 
-def _no_sorting(*_: float) -> None:
-    """dgees' eigenvalue-selection callback, unused."""
-
-
 def _skyhook_rms(params: VehicleParams, controller: Skyhook, track: RandomTrack) -> np.ndarray:
     design = skyhook_design(params, controller.fc, controller.zeta, controller.actuator_hz)
     c = controller.c_sky
     A = design.A0 + c * design.dA
-    T, _, real, imag, Z, _, info = lapack.dgees(_no_sorting, A)
-    if info != 0:
-        raise ValueError(f"the Schur decomposition failed (LAPACK dgees info = {info})")
+    T, Z, real, imag, balance = balanced_schur(A)
     if not stable(real, np.abs(A).max()):
         k = int(np.argmax(real))
         raise NotStableError(f"{controller} gives a closed loop that is not asymptotically stable: eigenvalue "
                              f"{complex(real[k], imag[k]):.6g} has a real part >= 0, so no stationary response "
                              "exists")
-    return lyapunov_variances(T, Z, design.g0 + c * design.dg, design.C0 + c * design.dC, track.intensity)
+    return lyapunov_variances(T, Z, (design.g0 + c * design.dg) / balance, (design.C0 + c * design.dC) * balance,
+                              track.intensity)
 
 
+@single_threaded
 def ride_quality(params: VehicleParams | CoachParams, controller: Controller | None = None,
                  track: RandomTrack = RandomTrack(), weighting: str | None = None
                  ) -> RideQuality | CoachRideQuality:
@@ -158,6 +155,7 @@ def gradient_grid(system: LinearModel, horizon: float) -> np.ndarray:
     return time_grid(horizon, horizon / math.ceil(horizon / min(0.01, max_time_step(system))))
 
 
+@single_threaded
 def gradient_peak(params: VehicleParams | CoachParams, controller: Controller | None = None,
                   track: RandomTrack = RandomTrack(), gradient: float = 0.01, accel_limit: float = 0.2,
                   horizon: float = 30.0) -> float:

@@ -32,6 +32,7 @@ from .model import LinearModel, quarter_car
 from .params import VehicleParams
 from .ride import ride_quality
 from .stationary import NotStableError, stable
+from .threads import single_threaded
 from .track import RandomTrack
 from .units import RmsDisplay
 
@@ -95,6 +96,7 @@ def _edge(A, B, C, D, inside: float, outside: float) -> float:
     return math.sqrt(inside * outside)
 
 
+@single_threaded
 def margins(model: LinearModel, controller: Controller) -> Margins:
     """Gain, phase and delay margins of ``controller`` on ``model`` with the loop cut at the actuator (module
     docstring). Raises :class:`railsusp_nb.NotStableError` if the nominal closed loop is not asymptotically
@@ -142,6 +144,7 @@ class ParameterCase(RmsDisplay):
     force: float
 
 
+@single_threaded
 def parameter_errors(params: VehicleParams, controller: Controller, track: RandomTrack,
                      factors: object = (0.8, 1.0, 1.2), noise: SensorNoise | None = None) -> list[ParameterCase]:
     """``controller`` (designed for ``params``) on the quarter car with m_b and k_sz each scaled by every one of
@@ -187,6 +190,7 @@ class RecoveryRow(RmsDisplay):
         return 100.0 * self.worst_acc / 9.80665
 
 
+@single_threaded
 def recovery_sweep(params: VehicleParams, track: RandomTrack, defl_rms: float, recoveries: object,
                    noise: SensorNoise = SensorNoise()) -> list[RecoveryRow]:
     """Loop-transfer recovery at the plant input (Doyle & Stein 1979): the LQG at ``defl_rms`` [m] for each

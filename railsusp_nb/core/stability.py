@@ -10,10 +10,12 @@ from .control import Controller, close_loop
 from .model import quarter_car
 from .params import VehicleParams
 from .stationary import NotStableError
+from .threads import single_threaded
 
 __all__ = ["stability_limit"]
 
 
+@single_threaded
 def stability_limit(params: VehicleParams, controller_of_gain: Callable[[float], Controller],
                     upper: float = 1e7, rtol: float = 1e-9) -> float:
     """Largest gain c [N·s/m] for which ``close_loop(quarter_car(params), controller_of_gain(c))`` is

@@ -9,8 +9,8 @@ of the model (every network displacement 1, every velocity and signal state 0; f
 
 and the z_t row drops out. An output has a finite stationary variance only if C e = 0 (it does not see the random
 walk) and H = 0 (no white noise passes straight through); for those, with A_rel P + P A_relᵀ + W g gᵀ = 0,
-σ² = c P cᵀ. The Lyapunov equation is solved by Bartels–Stewart on the real Schur form of A_rel (LAPACK dgees,
-dtrsyl), which also proves stability.
+σ² = c P cᵀ. The Lyapunov equation is solved by Bartels–Stewart on the real Schur form of A_rel balanced by powers
+of 2 (LAPACK dgebal, dgees, dtrsyl), which also proves stability.
 
 A vehicle on **several wheelsets** (:func:`railsusp_nb.side_view`) has one track integrator per wheelset and its
 wheelsets see one rail with delays τ_j = (x_1 − x_j)/V: :func:`stationary_rms` then works in the track-relative
@@ -29,11 +29,12 @@ from scipy.linalg import lapack
 from . import _checks
 from .delayed import DelayedForm, delayed_form, impulse_terms, refusals
 from .model import LinearModel
+from .threads import single_threaded
 from .track import RandomTrack
 from .wheelbase import wheelset_delays
 
 __all__ = ["NotStableError", "TrackRelative", "track_relative", "delayed_relative", "stationary_rms", "stable",
-           "STABILITY_MARGIN", "lyapunov_variances", "checked_variances"]
+           "STABILITY_MARGIN", "balanced_schur", "lyapunov_variances", "checked_variances"]
 
 #: An eigenvalue counts as decaying only if Re λ < −STABILITY_MARGIN · max|A|: closer to the axis than the round-off
 #: of its computation, its sign is not known. The one rule of the package (closed loops, sweeps, limits).
@@ -54,8 +55,11 @@ def stable(real_parts: np.ndarray, scale: float | np.ndarray) -> np.ndarray | bo
 @dataclass(frozen=True)
 class TrackRelative:
     """A system in track-relative coordinates: ``x' = A x + g ζ``, rows of ``C`` for the outputs whose stationary
-    variance is finite, the reason for each output that has none, and the real Schur form ``A = Z T Zᵀ`` (it
-    proves stability and solves the Lyapunov equation)."""
+    variance is finite, the reason for each output that has none, and the real Schur form ``S⁻¹ A S = Z T Zᵀ`` of
+    ``A`` balanced by the powers of 2 ``S = diag(scale)`` (it proves stability and solves the Lyapunov equation:
+    :meth:`variances`). Displacements [m] beside forces [N] (an actuator lag) and a weighting filter's 100 Hz poles
+    cost the unbalanced solution digits (2e-9 relative of a W_b-weighted r.m.s.); the balanced one keeps them, and
+    the scaling changes no eigenvalue and no variance."""
 
     A: np.ndarray
     g: np.ndarray
@@ -64,15 +68,38 @@ class TrackRelative:
     refused: dict[str, str]
     T: np.ndarray
     Z: np.ndarray
+    scale: np.ndarray
+
+    def variances(self, rows: np.ndarray, intensity: float, g: np.ndarray | None = None) -> np.ndarray:
+        """Stationary variances of ``rows @ x`` (rows over the states of ``A``) under white noise of ``intensity``
+        entering through ``g`` (default: the track's column): :func:`lyapunov_variances` in the balanced
+        coordinates."""
+        g = self.g if g is None else g
+        return lyapunov_variances(self.T, self.Z, g / self.scale, rows * self.scale, intensity)
 
 
 def _no_sorting(*_: float) -> None:
     """dgees' eigenvalue-selection callback, unused (no reordering is asked for)."""
 
 
+def balanced_schur(A: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """``(T, Z, real, imag, scale)``: the real Schur form ``S⁻¹ A S = Z T Zᵀ`` of ``A`` balanced by the powers of 2
+    ``S = diag(scale)`` (LAPACK dgebal, no permutation), and the eigenvalues ``real + i imag``. Straight from LAPACK:
+    the SciPy wrappers cost more than the decomposition of a matrix of a few dozen states."""
+    __tracebackhide__ = True
+    balanced, _, _, scale, info = lapack.dgebal(A, permute=0, scale=1)
+    if info != 0:
+        raise ValueError(f"balancing the system matrix failed (LAPACK dgebal info = {info})")
+    T, _, real, imag, Z, _, info = lapack.dgees(_no_sorting, balanced)
+    if info != 0:
+        raise ValueError(f"the Schur decomposition failed (LAPACK dgees info = {info})")
+    return T, Z, real, imag, scale
+
+
 _CACHE: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
 
 
+@single_threaded
 def track_relative(system: LinearModel, lift: np.ndarray | None = None) -> TrackRelative:
     """``system`` in track-relative coordinates along ``lift`` (default: its rigid lift ``system.lift``); refuses,
     with :class:`NotStableError`, a system that is not asymptotically stable in these coordinates. Memoised per
@@ -108,10 +135,7 @@ def _track_relative(system: LinearModel, e: np.ndarray) -> TrackRelative:
                          "Track-relative coordinates need a rigid translation with the track")
     keep_states = np.arange(len(system.states)) != t
     A = np.ascontiguousarray(system.A[keep_states][:, keep_states])
-    # real Schur form straight from LAPACK (the scipy wrapper costs more than a 7x7 decomposition)
-    T, _, real, imag, Z, _, info = lapack.dgees(_no_sorting, A)
-    if info != 0:
-        raise ValueError(f"the Schur decomposition failed (LAPACK dgees info = {info})")
+    T, Z, real, imag, balance = balanced_schur(A)
     _refuse_unstable(real, imag, scale)
 
     sees_walk = np.abs(system.C @ e) > 1e-9 * np.maximum(np.abs(system.C).max(axis=1), 1.0)
@@ -126,7 +150,8 @@ def _track_relative(system: LinearModel, e: np.ndarray) -> TrackRelative:
                              "damper), so its variance is infinite")
     keep = ~(sees_walk | feedthrough)
     return TrackRelative(A=A, g=(system.G[:, 0] - e)[keep_states], C=system.C[keep][:, keep_states],
-                         outputs=tuple(n for n, k in zip(system.outputs, keep) if k), refused=refused, T=T, Z=Z)
+                         outputs=tuple(n for n, k in zip(system.outputs, keep) if k), refused=refused, T=T, Z=Z,
+                         scale=balance)
 
 
 def _refuse_unstable(real: np.ndarray, imag: np.ndarray, scale: float) -> None:
@@ -203,6 +228,7 @@ def checked_variances(variances: np.ndarray, size: np.ndarray) -> np.ndarray:
     return np.where(variances <= 0.0, 0.0, variances)
 
 
+@single_threaded
 def stationary_rms(system: LinearModel, track: RandomTrack, outputs: str | tuple[str, ...] | None = None,
                    lift: np.ndarray | None = None) -> dict[str, float]:
     """Exact stationary r.m.s. of ``outputs`` (a name, a sequence of names, or ``None``: every output that has
@@ -231,8 +257,7 @@ def stationary_rms(system: LinearModel, track: RandomTrack, outputs: str | tuple
     for name in wanted:
         if name in rel.refused:
             raise ValueError(f"output {name!r} has no finite stationary r.m.s.: {rel.refused[name]}")
-    rows = rel.C[[rel.outputs.index(n) for n in wanted]]
-    variances = lyapunov_variances(rel.T, rel.Z, rel.g, rows, track.intensity)
+    variances = rel.variances(rel.C[[rel.outputs.index(n) for n in wanted]], track.intensity)
     return dict(zip(wanted, np.sqrt(variances).tolist()))
 
 

@@ -33,6 +33,7 @@ from .response import uniform_step
 from .ride import RIDE_OUTPUTS, gradient_peak, ride_quality, skyhook_design
 from .stationary import NotStableError, checked_variances, lyapunov_variances, track_relative
 from .stationary import stable as is_stable
+from .threads import single_threaded
 from .track import RandomTrack, gradient_velocity, time_grid
 from .units import GradientDisplay, RmsDisplay
 
@@ -89,6 +90,7 @@ def _design_args(params: object, track: object, c_sky: object, fc: object, zeta:
     return gains, cutoffs
 
 
+@single_threaded
 def sweep(params: VehicleParams, track: RandomTrack, c_sky: object, fc: object = None, zeta: float = 0.7,
           actuator_hz: float | None = None, gradient: float = 0.01, accel_limit: float = 0.2,
           horizon: float = 30.0) -> SweepResult:
@@ -235,6 +237,7 @@ def _gradient_peaks(values: np.ndarray, V: np.ndarray, Vinv: np.ndarray, g: np.n
     return peak
 
 
+@single_threaded
 def sweep_points(params: VehicleParams, track: RandomTrack, c_sky: object, fc: object = None, zeta: float = 0.7,
                  actuator_hz: float | None = None, weighting: str | None = None, gradient: float = 0.01,
                  accel_limit: float = 0.2, horizon: float = 30.0) -> SweepResult:

@@ -21,6 +21,7 @@ import numpy as np
 
 from . import _checks
 from .sweep import SweepResult
+from .threads import single_threaded
 from .units import GradientDisplay, RmsDisplay
 
 __all__ = ["DesignPoint", "pareto_front", "design_point", "best_gain", "least_cost", "join_cutoffs"]
@@ -86,6 +87,7 @@ def _significant(x: np.ndarray, digits: int = 12) -> np.ndarray:
         scale = 10.0 ** (digits - 1 - np.floor(np.log10(np.abs(x))))
         return np.where(np.isfinite(scale), np.round(x * scale) / scale, x)
 
+@single_threaded
 def pareto_front(acc: np.ndarray, defl: np.ndarray) -> np.ndarray:
     """Indices of the non-dominated points of two objectives to minimise, sorted by ``defl`` (ascending).
 
@@ -117,6 +119,7 @@ def pareto_front(acc: np.ndarray, defl: np.ndarray) -> np.ndarray:
 
 # --- design points and criteria ------------------------------------------------------------------------------
 
+@single_threaded
 def design_point(result: SweepResult, index: int, criterion: str = "") -> DesignPoint:
     """Row ``index`` of the flat (c-major) arrays of ``result`` as a :class:`DesignPoint`.
 
@@ -136,6 +139,7 @@ def design_point(result: SweepResult, index: int, criterion: str = "") -> Design
                        gradient_settled=float(result.gradient_settled[i]), criterion=criterion)
 
 
+@single_threaded
 def best_gain(result: SweepResult, *, max_defl: float | None = None, max_gradient_peak: float | None = None,
               max_travel: float | None = None, sigmas: float = 3.0, max_force: float | None = None
               ) -> DesignPoint:
@@ -184,6 +188,7 @@ def best_gain(result: SweepResult, *, max_defl: float | None = None, max_gradien
     return design_point(result, index, "least r.m.s. acceleration" + (f" subject to {stated}" if stated else ""))
 
 
+@single_threaded
 def least_cost(result: SweepResult, *, w_acc: float = 1.0, w_defl: float = 1.0, w_gradient: float = 1.0,
                reference: DesignPoint | None = None) -> DesignPoint:
     """The stable design point of ``result`` that minimises the weighted cost

@@ -22,6 +22,7 @@ from .analysis import frequency_response
 from .comfort import CHOSEN_HOLD, _filter, _held, _name
 from .hold import HOLDS
 from .sample_rate import _rate, evaluated_band
+from .threads import single_threaded
 
 __all__ = ["COMPARED", "THIRD_OCTAVES_HZ", "discrete_response", "gain_error", "GainErrorTable", "gain_error_table"]
 
@@ -88,6 +89,7 @@ class GainErrorTable:
         return float(np.max(np.abs(self.error[fs][inside])))
 
 
+@single_threaded
 def gain_error_table(weighting: str = "Wb", rates: object = (100.0, 200.0, 500.0, 1000.0), method: str = CHOSEN_HOLD,
                      f_hz: object = THIRD_OCTAVES_HZ) -> GainErrorTable:
     """The :class:`GainErrorTable` of ``weighting`` discretised by ``method`` (a name of :data:`COMPARED`) at the

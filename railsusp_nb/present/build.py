@@ -146,10 +146,6 @@ def _execute(nb: nbformat.NotebookNode, cwd: Path, timeout: int) -> None:
         resources={"metadata": {"path": str(cwd)}}, on_cell_execute=remember)
     # The debugger's frozen-modules warning would otherwise land in the first cell's stderr output.
     env = {**os.environ, "PYDEVD_DISABLE_FILE_VALIDATION": "1"}
-    # The workbook's matrices are at most a few dozen states: BLAS threads cost more in hand-offs than they give
-    # there (notebook 08's gain map runs 2.7 times slower with two), and two kernels already share two cores.
-    for variable in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS"):
-        env.setdefault(variable, "1")
     # An inherited MPLBACKEND (e.g. Agg, common on CI) would replace ipykernel's inline backend and
     # silently drop every figure from the pages.
     env.pop("MPLBACKEND", None)
