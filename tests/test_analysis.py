@@ -1,5 +1,6 @@
 """Modes (participation-factor naming, kinds and properties), frequency responses and output spectra."""
 
+import dataclasses
 import itertools
 import math
 from collections import Counter
@@ -9,8 +10,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from railsusp_nb import (MK3, RandomTrack, Skyhook, close_loop, frequency_response, modes, output_psd,
-                         quarter_car, weighted_system)
+from railsusp_nb import (MANCHESTER_BENCHMARK, MK3, MK3_COACH, ModalSkyhook, RandomTrack, Skyhook, close_loop,
+                         frequency_response, modes, output_psd, quarter_car, side_view, weighted_system)
 
 TRACK = RandomTrack(2.5e-7, 31.0)
 
@@ -202,6 +203,112 @@ def test_body_bounce_near_series_stiffness_estimate():
     estimate = np.sqrt(k_series / p.m_b) / (2 * np.pi)
     body = next(m for m in modes(quarter_car(p)) if m.label == "vehicle body")
     assert body.natural_hz == pytest.approx(estimate, rel=0.05)
+
+
+# --- a symmetric coach: modes of both ends named by their shape ---------------------------------------------------
+
+COACHES = pytest.mark.parametrize("params", [MK3_COACH, MANCHESTER_BENCHMARK], ids=["MK3", "Manchester"])
+
+
+def _eigenvector(model, eigenvalue):
+    """The right eigenvector of ``model.A`` for ``eigenvalue``, from the whole matrix (no symmetry used)."""
+    values, vectors = np.linalg.eig(model.A)
+    return vectors[:, int(np.argmin(np.abs(values - eigenvalue)))]
+
+
+@COACHES
+def test_the_bogies_share_each_of_their_modes_and_it_is_named_by_its_shape(params):
+    coach = side_view(params)
+    found = modes(coach)
+    # every eigenvalue once: the rails' zeros and the rest (pairs once)
+    listed = [m.eigenvalue for m in found] + [m.eigenvalue.conjugate() for m in found if m.oscillatory]
+    expected = np.linalg.eigvals(coach.A)
+    assert len(listed) == expected.size
+    # matched one to one (a double eigenvalue twice): each listed value to an unused computed one
+    unused = list(expected)
+    for lam in listed:
+        k = int(np.argmin(np.abs(np.array(unused) - lam)))
+        assert abs(unused.pop(k) - lam) <= 1e-9 * np.abs(coach.A).max()
+    bogie = [m for m in found if m.owner in ("z_b1+z_b2", "th_b1+th_b2")]
+    assert sorted((m.owner, m.shape) for m in bogie) == [("th_b1+th_b2", "anti-phase"), ("th_b1+th_b2", "in phase"),
+                                                         ("z_b1+z_b2", "anti-phase"), ("z_b1+z_b2", "in phase")]
+    for m in bogie:
+        front, rear = (m.participation[o] for o in {"z_b1+z_b2": ("z_b1", "z_b2"),
+                                                     "th_b1+th_b2": ("th_b1", "th_b2")}[m.owner])
+        assert front == pytest.approx(rear, rel=1e-12, abs=1e-15)                # split exactly: no tie left
+        assert m.label == {"z_b1+z_b2": "bogie bounce", "th_b1+th_b2": "bogie pitch"}[m.owner] + f" ({m.shape})"
+        assert f"{m.label}: oscillatory" in str(m)
+    # in phase means the same way: the bounces with one sign, the pitches with one sign (both noses up), read off
+    # the eigenvector of the whole A (the bogie bounce pair is not degenerate; for the degenerate pitch pair any
+    # combination is an eigenvector, so it is read from the split's own eigenvector by the sign of its ends)
+    for m in bogie:
+        if m.owner == "z_b1+z_b2":
+            v = _eigenvector(coach, m.eigenvalue)
+            ratio = v[coach.state_index("z_b2")] / v[coach.state_index("z_b1")]
+            assert ratio.real == pytest.approx(1.0 if m.shape == "in phase" else -1.0, rel=1e-6)
+    # the in-phase bogie bounce couples to the body's bounce, the anti-phase one to its pitch
+    for m in bogie:
+        if m.owner == "z_b1+z_b2":
+            assert (m.participation["z_c"] > m.participation["th_c"]) == (m.shape == "in phase")
+
+
+@COACHES
+def test_the_body_modes_keep_their_own_names(params):
+    found = modes(side_view(params))
+    owners = [m.owner for m in found if m.kind != "rigid"]
+    assert owners.count("z_c") == 1 and owners.count("th_c") == 1
+    assert all(m.shape is None for m in found if m.owner in ("z_c", "th_c"))
+    assert [m.owner for m in found if m.kind == "rigid"] == ["z_t1", "z_t2", "z_t3", "z_t4"]
+
+
+def test_a_double_eigenvalue_is_listed_in_the_owners_order_in_phase_first():
+    """The MK III coach's two bogies pitch at one frequency (a double eigenvalue: nothing couples their pitch to the
+    rest): in phase and anti-phase, in that order, whatever the round-off of the two computed frequencies."""
+    found = modes(side_view(MK3_COACH))
+    pitch = [m for m in found if m.owner == "th_b1+th_b2"]
+    assert [m.shape for m in pitch] == ["in phase", "anti-phase"]
+    assert pitch[0].natural_hz == pytest.approx(pitch[1].natural_hz, rel=1e-12)
+    assert found.index(pitch[1]) == found.index(pitch[0]) + 1
+
+
+@pytest.mark.parametrize("controller", [Skyhook(30e3), Skyhook(30e3, fc=None), Skyhook(30e3, actuator_hz=5.0),
+                                        ModalSkyhook(3e4, 1e6), ModalSkyhook(3e4, 1e6, fc=None, actuator_hz=3.0)],
+                         ids=["local", "local ideal", "local lag", "modal", "modal ideal lag"])
+def test_a_symmetric_controller_keeps_the_coach_symmetric_and_its_modes_named_by_shape(controller):
+    loop = close_loop(side_view(MK3_COACH), controller)
+    assert set(loop.states) <= set(loop.mirror)
+    found = modes(loop)
+    for m in found:
+        if "+" in m.owner:
+            assert m.shape in ("in phase", "anti-phase") and m.label.endswith(f"({m.shape})")
+        assert m.participation.get("z_b1", 0.0) == pytest.approx(m.participation.get("z_b2", 0.0), abs=1e-12)
+    if isinstance(controller, Skyhook) and controller.fc is not None:
+        filters = [m for m in found if m.owner == "skyhook_front+skyhook_rear"]
+        assert sorted(m.shape for m in filters) == ["anti-phase", "in phase"]
+        assert all(m.label.startswith("skyhook filter (") for m in filters)
+
+
+def test_a_coach_that_is_not_symmetric_is_named_owner_by_owner():
+    """A mirror the matrices do not obey is not used: each mode goes to one owner, as on any other model."""
+    coach = side_view(MK3_COACH)
+    A = coach.A.copy()
+    k = coach.state_index("zd_b2")
+    A[k] *= 1.5                                       # the rear bogie made lighter: front and rear differ
+    lopsided = dataclasses.replace(coach, A=A)
+    found = modes(lopsided)
+    assert all(m.shape is None and "+" not in m.owner for m in found)
+    bounce = sorted((m for m in found if m.owner in ("z_b1", "z_b2")), key=lambda m: m.natural_hz)
+    assert [m.owner for m in bounce] == ["z_b1", "z_b2"]        # the lighter bogie bounces faster
+    assert bounce[1].participation["z_b2"] > 0.9
+
+
+@pytest.mark.parametrize("mirror, message", [({"z_c": ("nope", 1)}, "mirror maps 'z_c'"),
+                                             ({"z_c": ("z_c", 2)}, "mirror maps 'z_c'"),
+                                             ({"z_b1": ("z_b2", 1), "z_b2": ("z_b1", -1)}, "back to")])
+def test_a_model_refuses_a_mirror_that_is_no_reflection(mirror, message):
+    coach = side_view(MK3_COACH)
+    with pytest.raises(ValueError, match=message):
+        dataclasses.replace(coach, mirror=mirror)
 
 
 # --- frequency response and PSD --------------------------------------------------------------------------------

@@ -1,5 +1,6 @@
 """The derivation against an independent hand derivation, physics checks, and the generated module."""
 
+import dataclasses
 import subprocess
 import sys
 
@@ -12,7 +13,8 @@ from hypothesis import strategies as st
 from railsusp_nb import MK3, ROLES, VehicleParams, quarter_car
 from railsusp_nb.core.params import RANGES
 from railsusp_nb.symbolic import derive, errata
-from railsusp_nb.symbolic.network import SIDE_VIEW, Body, Damper, Network, Node, Output, Spring, Track
+from railsusp_nb.symbolic.network import (SIDE_VIEW, SIDE_VIEW_SIMPLE, Body, Damper, Network, Node, Output, Spring,
+                                         Track)
 
 
 def hand_derived(p: VehicleParams):
@@ -228,3 +230,22 @@ def test_display_names_of_the_coach_coordinates():
     assert derive.latex(sp.Symbol("thdd_c")) == r"\ddot{\theta}_{c}"
     assert derive.latex(sp.Symbol("f_act_front")) == r"f_{act,front}"
     assert derive.latex(sp.Symbol("zd_v")) == r"\dot{z}_{v}"
+
+
+def test_the_side_view_mirror_is_proven_and_carried_to_every_signal():
+    model = derive.state_space(SIDE_VIEW)
+    assert set(model.mirror) == set(model.states) | set(model.inputs) | set(model.disturbances) | set(model.outputs)
+    assert model.mirror["th_c"] == ("th_c", -1) and model.mirror["thd_b1"] == ("thd_b2", -1)
+    assert model.mirror["zdd_front"] == ("zdd_rear", 1) and model.mirror["defl_p1"] == ("defl_p4", 1)
+    assert model.mirror["f_act_front"] == ("f_act_rear", 1) and model.mirror["zd_t2"] == ("zd_t3", 1)
+    assert derive.state_space(derive.QUARTER_CAR).mirror == {}
+
+
+def test_a_mirror_the_equations_do_not_obey_is_refused():
+    # the rear wheelset's primary spring under a parameter of its own: front and rear may differ
+    elements = tuple(Spring("k_pz4", e.a, e.b) if isinstance(e, Spring) and e.b == "z_t4" else e
+                     for e in SIDE_VIEW_SIMPLE.elements)
+    with pytest.raises(ValueError, match="not a symmetry"):
+        derive.state_space(dataclasses.replace(SIDE_VIEW_SIMPLE, elements=elements))
+    with pytest.raises(ValueError, match="every coordinate"):
+        derive.state_space(dataclasses.replace(SIDE_VIEW_SIMPLE, mirror=SIDE_VIEW_SIMPLE.mirror[:-1]))

@@ -2,8 +2,8 @@
 
 State-space matrices (x' = A x + B u + G zeta, y = C x + D u + H zeta) of each network, derived symbolically
 from Newton's second law by railsusp_nb/symbolic/derive.py and compiled with sympy.lambdify(cse=True),
-SymPy 1.14.0; with each network's state roles, owners (the coordinate a state belongs to), rigid lift and
-track states. tests/test_derive.py regenerates this text and fails on any drift.
+SymPy 1.14.0; with each network's state roles, owners (the coordinate a state belongs to), rigid lift,
+track states and mirror symmetry. tests/test_derive.py regenerates this text and fails on any drift.
 """
 
 from numpy import array
@@ -17,7 +17,9 @@ QUARTER_CAR = {'parameters': ('m_b', 'm_t', 'k_az', 'k_sz', 'k_rz', 'c_rz', 'k_p
  'inputs': ('f_act',),
  'disturbances': ('zd_t',),
  'outputs': ('z_v', 'zd_v', 'zdd_v', 'zd_b', 'z_b', 'f_act', 'defl', 'zdd_b', 'defl_p', 'z_vt'),
- 'labels': {'z_v': 'vehicle body', 'z_mp': 'air-spring mid-point', 'z_b': 'bogie', 'z_t': 'track'}}
+ 'labels': {'z_v': 'vehicle body', 'z_mp': 'air-spring mid-point', 'z_b': 'bogie', 'z_t': 'track'},
+ 'mirror': {},
+ 'pair_labels': {}}
 
 
 def quarter_car(m_b, m_t, k_az, k_sz, k_rz, c_rz, k_pz, c_pz):
@@ -126,7 +128,48 @@ SIDE_VIEW = {'parameters': ('m_b', 'J_b', 'm_t', 'J_t', 'k_az', 'l', 'k_sz', 'k_
             'z_t1': 'rail under wheelset 1',
             'z_t2': 'rail under wheelset 2',
             'z_t3': 'rail under wheelset 3',
-            'z_t4': 'rail under wheelset 4'}}
+            'z_t4': 'rail under wheelset 4'},
+ 'mirror': {'z_c': ('z_c', 1),
+            'zd_c': ('zd_c', 1),
+            'th_c': ('th_c', -1),
+            'thd_c': ('thd_c', -1),
+            'z_m1': ('z_m2', 1),
+            'z_m2': ('z_m1', 1),
+            'z_b1': ('z_b2', 1),
+            'zd_b1': ('zd_b2', 1),
+            'z_b2': ('z_b1', 1),
+            'zd_b2': ('zd_b1', 1),
+            'th_b1': ('th_b2', -1),
+            'thd_b1': ('thd_b2', -1),
+            'th_b2': ('th_b1', -1),
+            'thd_b2': ('thd_b1', -1),
+            'z_t1': ('z_t4', 1),
+            'z_t4': ('z_t1', 1),
+            'z_t2': ('z_t3', 1),
+            'z_t3': ('z_t2', 1),
+            'f_act_front': ('f_act_rear', 1),
+            'f_act_rear': ('f_act_front', 1),
+            'zd_t1': ('zd_t4', 1),
+            'zd_t4': ('zd_t1', 1),
+            'zd_t2': ('zd_t3', 1),
+            'zd_t3': ('zd_t2', 1),
+            'zdd_c': ('zdd_c', 1),
+            'thdd_c': ('thdd_c', -1),
+            'zdd_front': ('zdd_rear', 1),
+            'zd_front': ('zd_rear', 1),
+            'defl_front': ('defl_rear', 1),
+            'zdd_rear': ('zdd_front', 1),
+            'zd_rear': ('zd_front', 1),
+            'defl_rear': ('defl_front', 1),
+            'defl_p1': ('defl_p4', 1),
+            'defl_p2': ('defl_p3', 1),
+            'defl_p3': ('defl_p2', 1),
+            'defl_p4': ('defl_p1', 1)},
+ 'pair_labels': {('z_m1', 'z_m2'): 'air-spring mid-points',
+                 ('z_b1', 'z_b2'): 'bogie bounce',
+                 ('th_b1', 'th_b2'): 'bogie pitch',
+                 ('z_t1', 'z_t4'): 'rails under the outer wheelsets',
+                 ('z_t2', 'z_t3'): 'rails under the inner wheelsets'}}
 
 
 def side_view(m_b, J_b, m_t, J_t, k_az, l, k_sz, k_rz, c_rz, k_pz, a, c_pz):
@@ -264,7 +307,45 @@ SIDE_VIEW_SIMPLE = {'parameters': ('m_b', 'J_b', 'm_t', 'J_t', 'k_s', 'l', 'c_s'
             'z_t1': 'rail under wheelset 1',
             'z_t2': 'rail under wheelset 2',
             'z_t3': 'rail under wheelset 3',
-            'z_t4': 'rail under wheelset 4'}}
+            'z_t4': 'rail under wheelset 4'},
+ 'mirror': {'z_c': ('z_c', 1),
+            'zd_c': ('zd_c', 1),
+            'th_c': ('th_c', -1),
+            'thd_c': ('thd_c', -1),
+            'z_b1': ('z_b2', 1),
+            'zd_b1': ('zd_b2', 1),
+            'z_b2': ('z_b1', 1),
+            'zd_b2': ('zd_b1', 1),
+            'th_b1': ('th_b2', -1),
+            'thd_b1': ('thd_b2', -1),
+            'th_b2': ('th_b1', -1),
+            'thd_b2': ('thd_b1', -1),
+            'z_t1': ('z_t4', 1),
+            'z_t4': ('z_t1', 1),
+            'z_t2': ('z_t3', 1),
+            'z_t3': ('z_t2', 1),
+            'f_act_front': ('f_act_rear', 1),
+            'f_act_rear': ('f_act_front', 1),
+            'zd_t1': ('zd_t4', 1),
+            'zd_t4': ('zd_t1', 1),
+            'zd_t2': ('zd_t3', 1),
+            'zd_t3': ('zd_t2', 1),
+            'zdd_c': ('zdd_c', 1),
+            'thdd_c': ('thdd_c', -1),
+            'zdd_front': ('zdd_rear', 1),
+            'zd_front': ('zd_rear', 1),
+            'defl_front': ('defl_rear', 1),
+            'zdd_rear': ('zdd_front', 1),
+            'zd_rear': ('zd_front', 1),
+            'defl_rear': ('defl_front', 1),
+            'defl_p1': ('defl_p4', 1),
+            'defl_p2': ('defl_p3', 1),
+            'defl_p3': ('defl_p2', 1),
+            'defl_p4': ('defl_p1', 1)},
+ 'pair_labels': {('z_b1', 'z_b2'): 'bogie bounce',
+                 ('th_b1', 'th_b2'): 'bogie pitch',
+                 ('z_t1', 'z_t4'): 'rails under the outer wheelsets',
+                 ('z_t2', 'z_t3'): 'rails under the inner wheelsets'}}
 
 
 def side_view_simple(m_b, J_b, m_t, J_t, k_s, l, c_s, k_pz, a, c_pz):

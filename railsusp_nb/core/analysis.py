@@ -11,6 +11,20 @@ total participation (a small integer program, solved exactly) — so that for th
 mode appears exactly once, and in a strongly mixed closed loop no mode is pushed onto an owner it hardly lives in
 because a stronger claim came first. Where the state count still forces a mode onto an owner with under half of the
 mode's largest share, the mode says where it mostly lives (:attr:`Mode.mostly`).
+
+**Rails** (track states, pure integrators of their track velocity) are not vibrations: each gives one rigid mode of
+its own, eigenvalue 0, and the vibration modes are the eigenvalues of the rest of ``A`` (the track rows of ``A``
+are zero, so nothing else changes).
+
+**A symmetric vehicle** (:attr:`railsusp_nb.LinearModel.mirror`: a coach's front and rear) has modes that are each
+the same at both ends up to a sign: in phase or in anti-phase. Two bogies then share a mode 50/50, and naming it
+after one of them would be wrong, and decided by round-off (another BLAS kernel, another name). Such a system is
+solved in the symmetric and the antisymmetric coordinates separately — an exact split, each mode belongs to one —
+each owner and its mirror image are one owner ("bogie bounce", state counts added), and a mode that lives there is
+named by its shape: "bogie bounce (in phase)" when the two move the same way, "(anti-phase)" when they move
+against each other (for a pitch, "the same way" is both noses up). No tie is left to round-off: modes of equal
+frequency (the two bogies' pitch, in phase and in anti-phase, are one double eigenvalue) are listed in the order
+of their owners, in phase first.
 """
 
 from __future__ import annotations
@@ -24,16 +38,13 @@ import numpy as np
 from scipy import optimize
 
 from . import _checks
-from .model import LinearModel
+from .model import LinearModel, pair_owner
 from .threads import single_threaded
 from .track import RandomTrack
 from .wheelbase import wheelset_delays
 
 __all__ = ["Mode", "modes", "frequency_response", "track_response", "output_psd"]
 
-# an eigenvalue of magnitude below this fraction of the largest is a rigid-body (integrator) mode: its computed
-# value is round-off of either sign
-_RIGID = 1e-12
 # frequencies per batched solve of track_response
 _CHUNK = 2048
 
@@ -46,10 +57,12 @@ class Mode:
     |Im λ|/2π), ``"real"`` (a real pole: ``time_constant`` = −1/λ [s], negative if it grows, and ``natural_hz`` =
     |λ|/2π its corner frequency) or ``"rigid"`` (λ = 0: a rigid translation with the rail, an integrator, not a
     vibration). ``damping``, ``damped_hz`` and ``time_constant`` are ``None`` where they do not apply — never NaN.
-    ``owner`` is where the mode lives (see the module docstring), ``label`` its description, ``participation``
-    the share of each owner (summing to 1); ``mostly`` the label of the owner with the largest share when the mode's
-    own owner has under half of that (a strongly mixed mode, named after an owner it shares: ``describe`` says so),
-    else ``None``."""
+    ``owner`` is where the mode lives (see the module docstring): a coordinate or block, or on a symmetric vehicle
+    an owner and its mirror image (:func:`railsusp_nb.core.model.pair_owner`, ``"z_b1+z_b2"``), whose mode then has
+    the ``shape`` ``"in phase"`` or ``"anti-phase"`` (``None`` otherwise); ``label`` its description,
+    ``participation`` the share of each owner (summing to 1); ``mostly`` the label of the owner with the largest
+    share when the mode's own owner has under half of that (a strongly mixed mode, named after an owner it shares:
+    ``describe`` says so), else ``None``."""
 
     eigenvalue: complex
     kind: str
@@ -57,6 +70,7 @@ class Mode:
     label: str
     participation: Mapping[str, float]
     mostly: str | None = None
+    shape: str | None = None
 
     @property
     def natural_hz(self) -> float:
@@ -76,8 +90,10 @@ class Mode:
 
     @property
     def time_constant(self) -> float | None:
-        """−1/λ [s] of a real pole (negative: the mode grows); ``None`` otherwise."""
-        return -1.0 / self.eigenvalue.real if self.kind == "real" else None
+        """−1/λ [s] of a real pole (negative: the mode grows; infinite for a pole at 0); ``None`` otherwise."""
+        if self.kind != "real":
+            return None
+        return -1.0 / self.eigenvalue.real if self.eigenvalue.real != 0.0 else math.inf
 
     @property
     def oscillatory(self) -> bool:
@@ -110,10 +126,6 @@ class Mode:
         return self.describe()
 
 
-def _owners(model: LinearModel) -> list[str]:
-    return list(dict.fromkeys(model.owners))
-
-
 def _assign(share: np.ndarray, demand: np.ndarray, capacity: np.ndarray) -> np.ndarray:
     """The owner of each entry (column of ``share``, owners x entries): the assignment with the largest total
     Σ demand · share, each owner holding entries of at most ``capacity`` states in all (a pair takes two states of one
@@ -137,9 +149,11 @@ def _assign(share: np.ndarray, demand: np.ndarray, capacity: np.ndarray) -> np.n
 
 
 @single_threaded
+@single_threaded
 def modes(model: LinearModel) -> list[Mode]:
-    """Modes of ``model`` sorted by natural frequency (rigid modes first); one entry per complex-conjugate pair,
-    each named after the owner it lives in (module docstring).
+    """Modes of ``model`` sorted by natural frequency (rigid modes first, one per rail); one entry per
+    complex-conjugate pair, each named after the owner it lives in, on a symmetric vehicle by its shape too (module
+    docstring).
 
     >>> import railsusp_nb as rs
     >>> for mode in rs.modes(rs.quarter_car(rs.MK3)):
@@ -151,45 +165,162 @@ def modes(model: LinearModel) -> list[Mode]:
     """
     __tracebackhide__ = True
     _checks.instance("model", model, LinearModel, "a LinearModel, e.g. railsusp_nb.quarter_car(railsusp_nb.MK3)")
-    n = len(model.states)
-    if n == 0:
-        return []
-    values, V = np.linalg.eig(model.A)
-    try:
-        W = np.linalg.inv(V)
-    except np.linalg.LinAlgError:
-        raise ValueError("the model's A is defective (no basis of eigenvectors): its modes are not separable"
-                         ) from None
-    scale = np.abs(values).max()
+    owners = list(dict.fromkeys(model.owners))
+    track_states = set(model.tracks.values())
+    rails = [k for k, name in enumerate(model.states) if name in track_states and not model.A[k].any()]
+    found = [Mode(eigenvalue=0j, kind="rigid", owner=model.owners[k], label=model.label(model.owners[k]),
+                  participation=MappingProxyType({o: float(o == model.owners[k]) for o in owners})) for k in rails]
+    vehicle = [k for k in range(len(model.states)) if k not in rails]
+    rank = {o: k for k, o in enumerate(owners)}
+    if vehicle:
+        found += _vibration_modes(model, vehicle, owners, rank)
+    return _ordered(found, rank)
+
+
+def _vibration_modes(model: LinearModel, vehicle: list[int], owners: list[str], rank: dict[str, int]
+                     ) -> list[Mode]:
+    """The modes of ``A`` on the states ``vehicle`` (all but the rails), named (module docstring); ``rank`` (the
+    owners' order) gains each pair's, its first member's."""
+    __tracebackhide__ = True
+    A = model.A[np.ix_(vehicle, vehicle)]
+    mirror = _mirror(model, vehicle, A)
+    blocks = [(np.eye(len(vehicle)), 0)] if mirror is None else mirror[1]
+    values, columns, rows, parity = [], [], [], []
+    for basis, sign in blocks:                     # the symmetric and antisymmetric coordinates apart
+        lam, V = np.linalg.eig(basis.T @ A @ basis)
+        try:
+            W = np.linalg.inv(V)
+        except np.linalg.LinAlgError:
+            raise ValueError("the model's A is defective (no basis of eigenvectors): its modes are not separable"
+                             ) from None
+        values.append(lam)
+        columns.append(basis @ V)
+        rows.append(W @ basis.T)
+        parity += [sign] * lam.size
+    values, V, W = np.concatenate(values), np.hstack(columns), np.vstack(rows)
     share = np.abs(V * W.T)                               # share[k, i]: state k in eigenvalue i
     share /= share.sum(axis=0, keepdims=True)
-    owners = _owners(model)
-    member = np.array([[model.owners[k] == o for k in range(n)] for o in owners], dtype=float)
-    by_owner = member @ share                             # owner x eigenvalue
+    state_owner = [model.owners[k] for k in vehicle]
+    groups = _groups(owners, state_owner, None if mirror is None else mirror[0])
+    rank.update((g.name, rank[g.members[0]]) for g in groups)
+    member = np.array([[state_owner[k] in g.members for k in range(len(vehicle))] for g in groups], dtype=float)
+    by_group = member @ share                             # group x eigenvalue
+    by_owner = {o: np.array([state_owner[k] == o for k in range(len(vehicle))], dtype=float) @ share
+                for o in owners}
     # one entry per real eigenvalue or conjugate pair (LAPACK returns exact pairs: keep the member with Im > 0)
     entries = [i for i, lam in enumerate(values) if lam.imag >= 0]
     demand = np.array([2.0 if values[i].imag > 0 else 1.0 for i in entries])
-    capacity = np.array([model.owners.count(o) for o in owners], dtype=float)
-    assigned = {i: owners[o] for i, o in zip(entries, _assign(by_owner[:, entries], demand, capacity))}
-    # a rigid mode per track state at most (the derivation says how many rails the model stands on): an eigenvalue
-    # that is merely small beside a very stiff one stays a mode
-    small = sorted((i for i in entries if abs(values[i]) <= _RIGID * scale), key=lambda i: abs(values[i]))
-    rigid = set(small[:len(model.tracks)])
+    capacity = np.array([sum(state_owner.count(o) for o in g.members) for g in groups], dtype=float)
+    assigned = dict(zip(entries, _assign(by_group[:, entries], demand, capacity)))
     found = []
     for i in entries:
         lam = complex(values[i])
-        if i in rigid:
-            kind, lam = "rigid", 0j
-        elif lam.imag > 0:
-            kind = "oscillatory"
+        kind = "oscillatory" if lam.imag > 0 else "real"
+        if kind == "real":
+            lam = complex(lam.real, 0.0)
+        group = groups[assigned[i]]
+        shape = group.shape(parity[i])
+        best = groups[int(by_group[:, i].argmax())]
+        mostly = (best.label(model, best.shape(parity[i]))
+                  if by_group[assigned[i], i] < 0.5 * by_group[:, i].max() else None)
+        found.append(Mode(eigenvalue=lam, kind=kind, owner=group.name, label=group.label(model, shape),
+                          mostly=mostly, shape=shape,
+                          participation=MappingProxyType({o: float(by_owner[o][i]) for o in owners})))
+    return found
+
+
+@dataclass(frozen=True)
+class _Group:
+    """An owner, or on a symmetric vehicle an owner and its mirror image with the sign between their coordinates,
+    to which modes are assigned."""
+
+    members: tuple[str, ...]
+    sign: int = 1
+
+    @property
+    def pair(self) -> bool:
+        return len(self.members) == 2
+
+    @property
+    def name(self) -> str:
+        return pair_owner(*self.members) if self.pair else self.members[0]
+
+    def shape(self, parity: int) -> str | None:
+        """In phase when the two move the same way: a symmetric mode of a pair mirrored with +1, or an antisymmetric
+        one of a pair mirrored with −1 (both noses up)."""
+        return None if not self.pair else ("in phase" if parity * self.sign > 0 else "anti-phase")
+
+    def label(self, model: LinearModel, shape: str | None) -> str:
+        if not self.pair:
+            return model.label(self.members[0])
+        first, second = (model.label(o) for o in self.members)
+        common = model.labels.get(self.name) or (first if first == second else f"{first} and {second}")
+        return f"{common} ({shape})"
+
+
+def _groups(owners: list[str], state_owner: list[str], images: list[tuple[int, int]] | None) -> list[_Group]:
+    """Every owner of a vibration state once: alone, or with its mirror image (``images``: the image state and sign
+    of each state) as one group."""
+    partner: dict[str, tuple[str, int]] = {}
+    for k, (j, sign) in enumerate(images or []):
+        partner.setdefault(state_owner[k], (state_owner[j], sign))
+    groups, seen = [], set()
+    for o in owners:
+        if o in seen or o not in state_owner:
+            continue
+        image, sign = partner.get(o, (o, 1))
+        groups.append(_Group((o,) if image == o else (o, image), sign))
+        seen |= {o, image}
+    return groups
+
+
+def _mirror(model: LinearModel, vehicle: list[int], A: np.ndarray
+            ) -> tuple[list[tuple[int, int]], list[tuple[np.ndarray, int]]] | None:
+    """For a model whose ``mirror`` maps every state of ``vehicle`` to one of them and leaves ``A`` unchanged (to
+    round-off of its largest entry): the image (position, sign) of each state, and the orthonormal bases of the
+    symmetric (parity +1) and antisymmetric (−1) coordinates; ``None`` otherwise."""
+    position = {model.states[k]: p for p, k in enumerate(vehicle)}
+    images = []
+    for k in vehicle:
+        image, sign = model.mirror.get(model.states[k], (None, 0))
+        if image not in position:
+            return None
+        images.append((position[image], sign))
+    n = len(vehicle)
+    P = np.zeros((n, n))
+    P[np.arange(n), [j for j, _ in images]] = [sign for _, sign in images]
+    if np.abs(P @ A @ P - A).max() > 1e-12 * np.abs(A).max():
+        return None
+    symmetric, antisymmetric = [], []
+    for i, (j, sign) in enumerate(images):
+        if j == i:
+            (symmetric if sign > 0 else antisymmetric).append(np.eye(n)[i])
+        elif i < j:
+            symmetric.append((np.eye(n)[i] + sign * np.eye(n)[j]) / math.sqrt(2.0))
+            antisymmetric.append((np.eye(n)[i] - sign * np.eye(n)[j]) / math.sqrt(2.0))
+    return images, [(np.column_stack(basis), parity) for basis, parity in ((symmetric, 1), (antisymmetric, -1))
+                    if basis]
+
+
+#: natural frequencies closer than this, relative, are one (a double eigenvalue computed twice): their order is
+#: the owners', not round-off's
+_SAME_FREQUENCY = 1e-9
+
+
+def _ordered(found: list[Mode], rank: dict[str, int]) -> list[Mode]:
+    """Rigid modes first, then by natural frequency; modes of one frequency (within :data:`_SAME_FREQUENCY`) in the
+    order of their owners (``rank``), in phase before anti-phase."""
+    rigid = [m for m in found if m.kind == "rigid"]
+    rest = sorted((m for m in found if m.kind != "rigid"), key=lambda m: m.natural_hz)
+    clusters: list[list[Mode]] = []
+    for m in rest:
+        if clusters and m.natural_hz - clusters[-1][0].natural_hz <= _SAME_FREQUENCY * m.natural_hz:
+            clusters[-1].append(m)
         else:
-            kind, lam = "real", complex(lam.real, 0.0)
-        owner = assigned[i]
-        best = owners[int(by_owner[:, i].argmax())]
-        mostly = model.label(best) if by_owner[owners.index(owner), i] < 0.5 * by_owner[:, i].max() else None
-        found.append(Mode(eigenvalue=lam, kind=kind, owner=owner, label=model.label(owner), mostly=mostly,
-                          participation=MappingProxyType({o: float(by_owner[j, i]) for j, o in enumerate(owners)})))
-    return sorted(found, key=lambda m: (m.kind != "rigid", m.natural_hz))
+            clusters.append([m])
+    tie = {None: 0, "in phase": 0, "anti-phase": 1}
+    return rigid + [m for cluster in clusters
+                    for m in sorted(cluster, key=lambda m: (rank[m.owner], tie[m.shape]))]
 
 
 def _source_columns(model: LinearModel, source: str) -> tuple[np.ndarray, np.ndarray]:

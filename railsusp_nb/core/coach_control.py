@@ -18,7 +18,7 @@ import numpy as np
 
 from . import _checks
 from .coach_params import CoachParams
-from .control import Skyhook, actuator_stations, first_order_lag, skyhook_law, station_law
+from .control import Skyhook, actuator_stations, first_order_lag, mirrored_stations, skyhook_law, station_law
 from .interconnect import interconnect
 from .model import LinearModel
 
@@ -68,12 +68,18 @@ class ModalSkyhook:
             raise ValueError("a modal skyhook needs a coach in side view with actuators f_act_front and f_act_rear "
                              "(railsusp_nb.side_view(params)); this plant has inputs "
                              f"{plant.inputs} and parameters {type(plant.params).__name__}")
-        return _modal(self.c_bounce, self.c_pitch, self.fc, self.zeta, self.actuator_hz, plant.params.l)
+        # front <-> rear leaves the bounce and reverses the pitch: the laws' states keep or change sign, the lags
+        # at the ends change places
+        symmetric = (plant.mirror.get("zd_c") == ("zd_c", 1) and plant.mirror.get("thd_c") == ("thd_c", -1)
+                     and plant.mirror.get("f_act_front") == ("f_act_rear", 1))
+        images = (("bounce", "bounce", 1), ("pitch", "pitch", -1), ("front", "rear", 1),
+                  ("rear", "front", 1)) if symmetric else ()
+        return _modal(self.c_bounce, self.c_pitch, self.fc, self.zeta, self.actuator_hz, plant.params.l, images)
 
 
 @functools.lru_cache(maxsize=4096)   # immutable blocks; maps and sliders ask for the same design again
-def _modal(c_bounce: float, c_pitch: float, fc: float | None, zeta: float, actuator_hz: float | None, l: float
-           ) -> LinearModel:
+def _modal(c_bounce: float, c_pitch: float, fc: float | None, zeta: float, actuator_hz: float | None, l: float,
+           images: tuple[tuple[str, str, int], ...]) -> LinearModel:
     laws = [station_law(skyhook_law(c_bounce, fc, zeta, measures="zd_c", force="F_bounce"), "bounce"),
             station_law(skyhook_law(c_pitch, fc, zeta, measures="thd_c", force="M_pitch"), "pitch")]
     demands = ("f_act_front", "f_act_rear") if actuator_hz is None else ("f_demand_front", "f_demand_rear")
@@ -84,4 +90,4 @@ def _modal(c_bounce: float, c_pitch: float, fc: float | None, zeta: float, actua
     lags = [] if actuator_hz is None else [
         station_law(first_order_lag(actuator_hz, signal=f"f_demand_{end}", output=f"f_act_{end}"), end)
         for end in ("front", "rear")]
-    return interconnect(*laws, share, *lags)
+    return mirrored_stations(interconnect(*laws, share, *lags), images)

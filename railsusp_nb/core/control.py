@@ -13,12 +13,17 @@ acceleration are outputs: the quarter car's ``f_act`` on ``zd_v``/``zdd_v``, a s
 ``f_act_rear`` on ``zd_front``/``zdd_front`` and ``zd_rear``/``zdd_rear`` (the floor above each bogie). On a plant
 with several stations a :class:`Skyhook` is **local**: the same law at every station on its own body point, its
 ``c_sky`` the vehicle's total, shared equally — so that with the ends moving together it is the quarter car's.
+Where the plant is mirror-symmetric (:attr:`railsusp_nb.LinearModel.mirror`: a side view's front and rear), the
+laws at mirrored stations are mirror images too, and the block says so (:func:`mirrored_stations`), so that the
+closed loop keeps the symmetry its modes are named by.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Protocol, runtime_checkable
 
@@ -30,7 +35,8 @@ from .model import LinearModel
 from .stationary import delayed_relative, track_relative
 from .threads import single_threaded
 
-__all__ = ["Controller", "Skyhook", "close_loop", "first_order_lag", "actuator_stations", "station_law"]
+__all__ = ["Controller", "Skyhook", "close_loop", "first_order_lag", "actuator_stations", "station_law",
+           "mirrored_stations"]
 
 
 @runtime_checkable
@@ -121,7 +127,42 @@ class Skyhook:
         stations = actuator_stations(plant)
         if stations == (("f_act", "zd_v"),):
             return self.realisation()
-        return _local(self.c_sky / len(stations), self.fc, self.zeta, self.actuator_hz, stations)
+        ends = {force.removeprefix("f_act_"): velocity for force, velocity in stations}
+        images = _station_images(plant, {end: (f"f_act_{end}", velocity) for end, velocity in ends.items()})
+        return _local(self.c_sky / len(stations), self.fc, self.zeta, self.actuator_hz, stations, images)
+
+
+def _station_images(plant: LinearModel, stations: Mapping[str, tuple[str, str]]) -> tuple[tuple[str, str, int], ...]:
+    """``(station, image station, sign)`` for laws at ``stations`` (name → (the force it drives, the signal it
+    measures)) on a mirror-symmetric ``plant``: the image station drives the image force and measures the image
+    signal, and the law's states change by the sign of the measured signal, which must be the force's (a law that
+    turned a mirrored measurement into an unmirrored force would break the symmetry). Empty if any is missing."""
+    by_signals = {signals: name for name, signals in stations.items()}
+    images = []
+    for name, (force, measured) in stations.items():
+        (force_image, force_sign), (measured_image, sign) = (plant.mirror.get(force, (None, 0)),
+                                                             plant.mirror.get(measured, (None, 0)))
+        image = by_signals.get((force_image, measured_image))
+        if image is None or sign != force_sign:
+            return ()
+        images.append((name, image, sign))
+    return tuple(images)
+
+
+def mirrored_stations(block: LinearModel, images: tuple[tuple[str, str, int], ...]) -> LinearModel:
+    """``block``, laws side by side whose states :func:`station_law` suffixed with their station, with the mirror
+    that maps each state ``<name>_<station>`` to ``<name>_<image>`` times the sign, for ``images`` = ``(station,
+    image station, sign)``. ``block`` as it is if ``images`` is empty or leaves a state out."""
+    image_of = {station: (image, sign) for station, image, sign in images}
+    mirror = {}
+    for state in block.states:
+        base, _, station = state.rpartition("_")
+        if station in image_of:
+            image, sign = image_of[station]
+            mirror[state] = (f"{base}_{image}", sign)
+    if not images or len(mirror) != len(block.states):
+        return block
+    return dataclasses.replace(block, mirror=mirror)
 
 
 def actuator_stations(plant: LinearModel) -> tuple[tuple[str, str], ...]:
@@ -154,7 +195,7 @@ def station_law(law: LinearModel, station: str) -> LinearModel:
 
 @functools.lru_cache(maxsize=4096)
 def _local(c_sky: float, fc: float | None, zeta: float, actuator_hz: float | None,
-           stations: tuple[tuple[str, str], ...]) -> LinearModel:
+           stations: tuple[tuple[str, str], ...], images: tuple[tuple[str, str, int], ...]) -> LinearModel:
     blocks = []
     for force, velocity in stations:
         end = force.removeprefix("f_act_")
@@ -164,7 +205,7 @@ def _local(c_sky: float, fc: float | None, zeta: float, actuator_hz: float | Non
             law = series(skyhook_law(c_sky, fc, zeta, measures=velocity, force=f"f_demand_{end}"),
                          first_order_lag(actuator_hz, signal=f"f_demand_{end}", output=force))
         blocks.append(station_law(law, end))
-    return interconnect(*blocks)
+    return mirrored_stations(interconnect(*blocks), images)
 
 
 def skyhook_law(c_sky: float, fc: float | None, zeta: float, measures: str = "zd_v", force: str = "f_act"

@@ -70,9 +70,13 @@ def _stack(systems: tuple[LinearModel, ...]) -> tuple[dict, list[str]]:
     C, D, H = np.zeros((q, n)), np.zeros((q, m)), np.zeros((q, p))
     roles, owners, lift = [""] * n, [""] * n, np.zeros(n)
     labels: dict[str, str] = {}
+    mirror: dict[str, tuple[str, int]] = {}
     params = None
     row = col = 0
     for s in systems:
+        for name, image in s.mirror.items():      # a signal shared by name is one signal, mirrored alike
+            if mirror.setdefault(name, image) != image:
+                raise ValueError(f"two blocks mirror {name!r} differently: {mirror[name]!r} and {image!r}")
         xi = np.array([order.index(name) for name in s.states], dtype=int)
         wi = np.array([disturbances.index(name) for name in s.disturbances], dtype=int)
         ui = np.arange(col, col + len(s.inputs))
@@ -98,7 +102,7 @@ def _stack(systems: tuple[LinearModel, ...]) -> tuple[dict, list[str]]:
         col += len(s.inputs)
     stack = dict(A=A, B=B, G=G, C=C, D=D, H=H, states=tuple(order), inputs=tuple(inputs),
                  disturbances=tuple(disturbances), roles=tuple(roles), owners=tuple(owners), lift=lift,
-                 tracks=tracks, params=params, labels=labels, positions=positions)
+                 tracks=tracks, params=params, labels=labels, positions=positions, mirror=mirror)
     return stack, [name for s in systems for name in s.outputs]
 
 
@@ -161,7 +165,11 @@ def interconnect(*systems: LinearModel) -> LinearModel:
                 > 1e-9 * scale or np.abs(H[r] - H[first]).max(initial=0.0) > 1e-9 * scale):
             raise ValueError(f"two blocks have an output {name!r} and they differ after the connection; rename one")
     rows = list(keep.values())
-    stack.update(A=A, B=B, G=G, C=C[rows], D=D[rows], H=H[rows], inputs=inputs, outputs=tuple(keep))
+    kinds = (stack["states"], inputs, stack["disturbances"], tuple(keep))
+    # the union's mirror where a name and its image are still of one kind (a connected input is no input any more)
+    mirror = {name: (image, sign) for name, (image, sign) in stack["mirror"].items()
+              if any(name in names and image in names for names in kinds)}
+    stack.update(A=A, B=B, G=G, C=C[rows], D=D[rows], H=H[rows], inputs=inputs, outputs=tuple(keep), mirror=mirror)
     return LinearModel(**stack)
 
 
@@ -213,15 +221,36 @@ def rename(system: LinearModel, *, states: Mapping[str, str] | None = None,
         return tuple(mapping.get(name, name) for name in names)
 
     new_states = renamed("states", system.states, states)
+    new_inputs = renamed("inputs", system.inputs, inputs)
+    new_outputs = renamed("outputs", system.outputs, outputs)
     state_map = dict(zip(system.states, new_states))
     owner_map = dict(_checks.instance("owners", owners or {}, Mapping, "a mapping of old owners to new ones"))
     return LinearModel(
         A=system.A, B=system.B, G=system.G, C=system.C, D=system.D, H=system.H, states=new_states,
-        inputs=renamed("inputs", system.inputs, inputs), disturbances=system.disturbances,
-        outputs=renamed("outputs", system.outputs, outputs), roles=system.roles,
+        inputs=new_inputs, disturbances=system.disturbances, outputs=new_outputs, roles=system.roles,
         owners=tuple(owner_map.get(o, o) for o in system.owners), lift=system.lift,
         tracks={d: state_map[s] for d, s in system.tracks.items()}, params=system.params,
-        labels={owner_map.get(k, k): v for k, v in system.labels.items()}, positions=system.positions)
+        labels={owner_map.get(k, k): v for k, v in system.labels.items()}, positions=system.positions,
+        mirror=_renamed_mirror(system.mirror, ((system.states, new_states), (system.inputs, new_inputs),
+                                               (system.disturbances, system.disturbances),
+                                               (system.outputs, new_outputs))))
+
+
+def _renamed_mirror(mirror: Mapping[str, tuple[str, int]],
+                    kinds: tuple[tuple[tuple[str, ...], tuple[str, ...]], ...]) -> dict[str, tuple[str, int]]:
+    """``mirror`` with the names changed as ``kinds`` (old names, new names per kind) say. A name that is a state and
+    an output at once (``z_v``) keeps its entry only if both got the same new name: otherwise the entry no longer
+    says which signal it meant."""
+    def new_name(name: str) -> str | None:
+        found = {new for old_names, new_names in kinds for old, new in zip(old_names, new_names) if old == name}
+        return found.pop() if len(found) == 1 else None
+
+    renamed = {}
+    for name, (image, sign) in mirror.items():
+        new, new_image = new_name(name), new_name(image)
+        if new is not None and new_image is not None:
+            renamed[new] = (new_image, sign)
+    return renamed
 
 
 def with_outputs(system: LinearModel, combinations: Mapping[str, Mapping[str, float]]) -> LinearModel:
@@ -247,4 +276,5 @@ def with_outputs(system: LinearModel, combinations: Mapping[str, Mapping[str, fl
         A=system.A, B=system.B, G=system.G, C=np.vstack(rows_c), D=np.vstack(rows_d), H=np.vstack(rows_h),
         states=system.states, inputs=system.inputs, disturbances=system.disturbances,
         outputs=system.outputs + tuple(combinations), roles=system.roles, owners=system.owners, lift=system.lift,
-        tracks=system.tracks, params=system.params, labels=system.labels, positions=system.positions)
+        tracks=system.tracks, params=system.params, labels=system.labels, positions=system.positions,
+        mirror=system.mirror)

@@ -13,7 +13,11 @@ carries what each state *is* — data from the derivation, never read from displ
 * ``tracks``: which state integrates which track-velocity disturbance (one per wheelset);
 * ``positions``: where along the vehicle each track-velocity disturbance enters, x [m] (front = +x): a vehicle
   running front first at speed V sees at wheelset j the leading wheelset's rail delayed by (x_1 − x_j)/V. Empty
-  for a vehicle on one wheelset (the quarter car), where no delay arises.
+  for a vehicle on one wheelset (the quarter car), where no delay arises;
+* ``mirror``: a reflection that leaves the equations unchanged, name → (image, sign), over the states and, where
+  known, the inputs, disturbances and outputs — for the side view front ↔ rear, pitch angles changing sign
+  (proved by the derivation). Its modes are then each in phase or in anti-phase between the two ends
+  (:func:`railsusp_nb.modes`). Empty where there is none.
 """
 
 from __future__ import annotations
@@ -29,11 +33,17 @@ from . import _checks, _generated
 from .coach_params import CoachParams
 from .params import VehicleParams
 
-__all__ = ["ROLES", "LinearModel", "quarter_car", "side_view"]
+__all__ = ["ROLES", "LinearModel", "pair_owner", "quarter_car", "side_view"]
 
 #: The roles a state can have.
 ROLES = ("displacement", "velocity", "node", "track", "controller", "filter", "actuator")
 _NETWORK_ROLES = frozenset({"displacement", "velocity", "node", "track"})
+
+
+def pair_owner(a: str, b: str) -> str:
+    """The name of the owner made of ``a`` and its mirror image ``b`` (``"z_b1+z_b2"``), the key of its label in
+    :attr:`LinearModel.labels`."""
+    return f"{a}+{b}"
 
 
 def _readonly(value: object, shape: tuple[int, ...]) -> np.ndarray:
@@ -59,7 +69,8 @@ class LinearModel:
     ``u`` are the inputs named by ``inputs`` (actuator forces [N], or a measured signal for a controller), ``ζ`` the
     track velocities [m/s] named by ``disturbances``; ``states`` and ``outputs`` name the rows of ``x`` and ``y``.
     ``roles``, ``owners``, ``lift`` and ``tracks`` say what each state is, ``positions`` where each disturbance
-    enters (module docstring); ``labels`` describe owners for display ("vehicle body", …) and carry no meaning.
+    enters, ``mirror`` a symmetry of the equations (module docstring); ``labels`` describe owners (and pairs of
+    mirrored owners, :func:`pair_owner`) for display ("vehicle body", …) and carry no meaning.
     ``params`` are the vehicle's parameters (``None`` for a controller or filter on its own). Immutable; compared
     and hashed by identity."""
 
@@ -80,6 +91,7 @@ class LinearModel:
     params: VehicleParams | CoachParams | None = None
     labels: Mapping[str, str] = field(default_factory=dict)
     positions: Mapping[str, float] = field(default_factory=dict)
+    mirror: Mapping[str, tuple[str, int]] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         __tracebackhide__ = True
@@ -128,6 +140,24 @@ class LinearModel:
                              f"{self.disturbances}")
         object.__setattr__(self, "positions", MappingProxyType(positions))
         object.__setattr__(self, "labels", MappingProxyType(dict(self.labels)))
+        object.__setattr__(self, "mirror", MappingProxyType(self._checked_mirror()))
+
+    def _checked_mirror(self) -> dict[str, tuple[str, int]]:
+        __tracebackhide__ = True
+        _checks.instance("mirror", self.mirror, Mapping, "a mapping of names to (image, sign)")
+        kinds = (self.states, self.inputs, self.disturbances, self.outputs)
+        mirror = {}
+        for name, value in self.mirror.items():
+            image, sign = value if isinstance(value, tuple) and len(value) == 2 else (None, None)
+            if not any(name in names and image in names for names in kinds) or sign not in (1, -1):
+                raise ValueError(f"mirror maps {name!r} to {value!r}; valid: a name of this model to (a name of the "
+                                 "same kind, sign 1 or -1)")
+            mirror[name] = (image, int(sign))
+        for name, (image, sign) in mirror.items():
+            if mirror.get(image, (name, sign)) != (name, sign):
+                raise ValueError(f"mirror maps {name!r} to {image!r}, but {image!r} not back to {name!r} with the same "
+                                 "sign; a reflection is its own inverse")
+        return mirror
 
     def output_index(self, name: str) -> int:
         """Row of output ``name`` in ``C``, ``D``, ``H``; ``ValueError`` naming the valid outputs otherwise."""
@@ -163,8 +193,10 @@ def _from_generated(function, signature: dict, params: VehicleParams | CoachPara
     return LinearModel(A=A, B=B, G=G, C=C, D=D, H=H, states=signature["states"], inputs=signature["inputs"],
                        disturbances=signature["disturbances"], outputs=signature["outputs"],
                        roles=signature["roles"], owners=signature["owners"], lift=signature["lift"],
-                       tracks=signature["tracks"], params=params, labels=signature["labels"],
-                       positions=dict(zip(signature["disturbances"], positions)))
+                       tracks=signature["tracks"], params=params,
+                       labels={**signature["labels"], **{pair_owner(a, b): label
+                                                          for (a, b), label in signature["pair_labels"].items()}},
+                       positions=dict(zip(signature["disturbances"], positions)), mirror=signature["mirror"])
 
 
 def quarter_car(params: VehicleParams) -> LinearModel:

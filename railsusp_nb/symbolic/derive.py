@@ -145,6 +145,8 @@ class SymbolicModel:
     owners: tuple[str, ...]
     lift: tuple[float, ...]
     tracks: Mapping[str, str]
+    mirror: Mapping[str, tuple[str, int]]
+    pair_labels: Mapping[tuple[str, str], str]
 
     def symbol(self, name: str) -> sp.Symbol:
         """The symbol of a parameter, state, input or disturbance by name."""
@@ -218,6 +220,9 @@ def state_space(network: Network = QUARTER_CAR) -> SymbolicModel:
     if leftover:
         raise ValueError(f"outputs use quantities that are not states or inputs: {sorted(map(str, leftover))}")
     C, D, H = _linear_parts(y, [states, inputs, disturbances], "y")
+    names = (tuple(map(str, states)), tuple(map(str, inputs)), tuple(map(str, disturbances)),
+             tuple(o.name for o in network.outputs))
+    mirror = _mirror(network, names, (A, B, G, C, D, H))
 
     return SymbolicModel(   # immutable matrices: the result is cached and shared
         A=sp.ImmutableMatrix(A), B=sp.ImmutableMatrix(B), G=sp.ImmutableMatrix(G), C=sp.ImmutableMatrix(C),
@@ -233,7 +238,74 @@ def state_space(network: Network = QUARTER_CAR) -> SymbolicModel:
         owners=tuple(owners),
         lift=rigid_lift(network),
         tracks=MappingProxyType({derivative_name(c.coordinate): c.coordinate for c in tracks}),
+        mirror=MappingProxyType(mirror),
+        pair_labels=MappingProxyType({(m.a, m.b): m.label for m in network.mirror if m.a != m.b and m.label}),
     )
+
+
+def _signed_image(vectors: sp.Matrix, reflected: sp.Matrix, names: tuple[str, ...], what: str
+                  ) -> dict[str, tuple[str, int]]:
+    """For each column k of ``reflected``: the column j of ``vectors`` and the sign s with reflected_k = s·vectors_j
+    (the image of signal k under the reflection); ``ValueError`` if there is none."""
+    image = {}
+    for k, name in enumerate(names):
+        column = reflected[:, k]
+        pattern = [entry != 0 for entry in column]
+        found = [(names[j], s) for j in range(len(names)) if [entry != 0 for entry in vectors[:, j]] == pattern
+                 for s in (1, -1) if all(sp.expand(entry) == 0 for entry in column - s * vectors[:, j])]
+        if not found:
+            raise ValueError(f"network.mirror is not a symmetry of the network: {what} {name!r} has no image")
+        image[name] = found[0]
+    return image
+
+
+def _mirror(network: Network, names: tuple[tuple[str, ...], ...], matrices: tuple[sp.Matrix, ...]
+            ) -> dict[str, tuple[str, int]]:
+    """The reflection ``network.mirror`` carried to every state, input, disturbance and output: name → (image,
+    sign), after proving that it leaves the equations unchanged (P A P = A for the signed permutation P of the
+    states, and the inputs, disturbances and outputs mapped onto each other). Empty for a network without one."""
+    if not network.mirror:
+        return {}
+    states, inputs, disturbances, outputs = names
+    A, B, G, C, D, H = matrices
+    image: dict[str, tuple[str, int]] = {}
+    for m in network.mirror:
+        for a, b in ((m.a, m.b), (m.b, m.a)):
+            if image.setdefault(a, (b, m.sign)) != (b, m.sign) or m.sign not in (1, -1):
+                raise ValueError(f"network.mirror maps {a!r} twice or with a sign other than ±1")
+    coordinates = {c.coordinate: c for c in network.coordinates}
+    if set(image) != set(coordinates) or any(type(coordinates[a]) is not type(coordinates[b])
+                                             for a, (b, _) in image.items()):
+        raise ValueError("network.mirror must map every coordinate to one of the same kind (body, node, track)")
+    state_image = {}
+    for name, (b, sign) in image.items():
+        state_image[name] = (b, sign)
+        if isinstance(coordinates[name], Body):
+            state_image[derivative_name(name)] = (derivative_name(b), sign)
+
+    def permutation(order: tuple[str, ...], mapping: dict[str, tuple[str, int]]) -> sp.Matrix:
+        P = sp.zeros(len(order), len(order))
+        for i, name in enumerate(order):
+            b, sign = mapping[name]
+            P[i, order.index(b)] = sign
+        return P
+
+    Px = permutation(states, state_image)
+    track_image = {derivative_name(a): (derivative_name(b), sign) for a, (b, sign) in image.items()
+                   if isinstance(coordinates[a], Track)}
+    Pd = permutation(disturbances, track_image)
+    if any(sp.simplify(entry) != 0 for entry in Px * A * Px - A) or \
+            any(sp.simplify(entry) != 0 for entry in Px * G * Pd - G):
+        raise ValueError("network.mirror is not a symmetry of the network: the reflected equations differ")
+    input_image = _signed_image(B, Px * B, inputs, "input")
+    Pu = permutation(inputs, input_image)
+    rows = (C.row_join(D).row_join(H)).T
+    output_image = _signed_image(rows, (C * Px).row_join(D * Pu).row_join(H * Pd).T, outputs, "output")
+    merged = {**state_image, **input_image, **track_image}
+    for name, value in output_image.items():      # an output named like a state or input is that signal
+        if merged.setdefault(name, value) != value:
+            raise ValueError(f"network.mirror maps output {name!r} unlike the signal of the same name")
+    return merged
 
 
 @functools.lru_cache(maxsize=16)
@@ -318,8 +390,8 @@ _HEADER = '''"""GENERATED by `python -m railsusp_nb.symbolic.derive` from railsu
 
 State-space matrices (x' = A x + B u + G zeta, y = C x + D u + H zeta) of each network, derived symbolically
 from Newton's second law by railsusp_nb/symbolic/derive.py and compiled with sympy.lambdify(cse=True),
-SymPy {version}; with each network's state roles, owners (the coordinate a state belongs to), rigid lift and
-track states. tests/test_derive.py regenerates this text and fails on any drift.
+SymPy {version}; with each network's state roles, owners (the coordinate a state belongs to), rigid lift,
+track states and mirror symmetry. tests/test_derive.py regenerates this text and fails on any drift.
 """
 
 from numpy import {imports}
@@ -342,6 +414,7 @@ def generate_source(networks: dict[str, Network] | None = None) -> str:
             "parameters": model.parameters, "states": model.states, "roles": model.roles,
             "owners": model.owners, "lift": model.lift, "tracks": dict(model.tracks), "inputs": model.inputs,
             "disturbances": model.disturbances, "outputs": model.outputs, "labels": dict(model.labels),
+            "mirror": dict(model.mirror), "pair_labels": dict(model.pair_labels),
         }
         blocks.append(f"{name.upper()} = {pprint.pformat(signature, width=110, sort_dicts=False)}\n\n\n"
                       f"{source.rstrip()}\n")

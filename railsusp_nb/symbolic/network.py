@@ -20,7 +20,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 __all__ = [
-    "Body", "Node", "Track", "Spring", "Damper", "Actuator", "Output", "Network",
+    "Body", "Node", "Track", "Spring", "Damper", "Actuator", "Output", "Mirror", "Network",
     "derivative_name", "QUARTER_CAR", "SIDE_VIEW", "SIDE_VIEW_SIMPLE", "ENDS",
 ]
 
@@ -101,12 +101,27 @@ class Output:
 
 
 @dataclass(frozen=True)
+class Mirror:
+    """One entry of a reflection that maps the network onto itself: coordinate ``a`` and its image ``b`` (``b == a``
+    for a coordinate that is its own image), with ``sign`` −1 where the reflection reverses the coordinate's sense (a
+    pitch angle under front ↔ rear). ``label`` names the pair, for a mode that lives in both ("bogie bounce")."""
+
+    a: str
+    b: str
+    sign: int = 1
+    label: str = ""
+
+
+@dataclass(frozen=True)
 class Network:
-    """Coordinates in state order, elements, and outputs of a linear mechanical network."""
+    """Coordinates in state order, elements, and outputs of a linear mechanical network; ``mirror``, if not empty, a
+    reflection of every coordinate that leaves the equations unchanged (the derivation proves it and carries it to
+    the inputs, disturbances and outputs)."""
 
     coordinates: tuple[Body | Node | Track, ...]
     elements: tuple[Spring | Damper | Actuator, ...]
     outputs: tuple[Output, ...]
+    mirror: tuple[Mirror, ...] = ()
 
 
 #: The paper's unicycle model (Figures 1, 2 and 10). Coordinate order gives the state order of eq. (6):
@@ -187,7 +202,16 @@ def _side_view(air_spring: bool) -> Network:
                     Output(f"defl_{end}", f"{body} - z_b{k}")]                         # secondary deflection
     outputs += [Output(f"defl_p{j}", f"{point} - {rail}") for j, (point, rail) in enumerate(_WHEEL_POINTS, start=1)]
     outputs += [Output(f"f_act_{end}", f"f_act_{end}") for end in ENDS]
-    return Network(coordinates=tuple(coordinates), elements=tuple(elements), outputs=tuple(outputs))
+    # x -> -x: front and rear change places, pitch angles change sign (the running direction, and so the order of
+    # the delays, is not part of the equations)
+    mirror = [Mirror("z_c", "z_c"), Mirror("th_c", "th_c", -1)]
+    if air_spring:
+        mirror.append(Mirror("z_m1", "z_m2", 1, "air-spring mid-points"))
+    mirror += [Mirror("z_b1", "z_b2", 1, "bogie bounce"), Mirror("th_b1", "th_b2", -1, "bogie pitch"),
+               Mirror("z_t1", "z_t4", 1, "rails under the outer wheelsets"),
+               Mirror("z_t2", "z_t3", 1, "rails under the inner wheelsets")]
+    return Network(coordinates=tuple(coordinates), elements=tuple(elements), outputs=tuple(outputs),
+                   mirror=tuple(mirror))
 
 
 #: The whole coach in side view with an Oda–Nishimura air spring at each bogie (18 states: body bounce and pitch,
