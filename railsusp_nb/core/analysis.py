@@ -35,7 +35,7 @@ from collections.abc import Mapping
 from types import MappingProxyType
 
 import numpy as np
-from scipy import optimize
+from scipy import linalg, optimize
 
 from . import _checks
 from .model import LinearModel, pair_owner
@@ -185,20 +185,13 @@ def _vibration_modes(model: LinearModel, vehicle: list[int], owners: list[str], 
     A = model.A[np.ix_(vehicle, vehicle)]
     mirror = _mirror(model, vehicle, A)
     blocks = [(np.eye(len(vehicle)), 0)] if mirror is None else mirror[1]
-    values, columns, rows, parity = [], [], [], []
+    values, shares, parity = [], [], []
     for basis, sign in blocks:                     # the symmetric and antisymmetric coordinates apart
-        lam, V = np.linalg.eig(basis.T @ A @ basis)
-        try:
-            W = np.linalg.inv(V)
-        except np.linalg.LinAlgError:
-            raise ValueError("the model's A is defective (no basis of eigenvectors): its modes are not separable"
-                             ) from None
+        lam, share = _participation(basis.T @ A @ basis)
         values.append(lam)
-        columns.append(basis @ V)
-        rows.append(W @ basis.T)
+        shares.append(np.abs(basis) ** 2 @ share)   # a pair's coordinates share its basis vector's half each
         parity += [sign] * lam.size
-    values, V, W = np.concatenate(values), np.hstack(columns), np.vstack(rows)
-    share = np.abs(V * W.T)                               # share[k, i]: state k in eigenvalue i
+    values, share = np.concatenate(values), np.hstack(shares)
     share /= share.sum(axis=0, keepdims=True)
     state_owner = [model.owners[k] for k in vehicle]
     groups = _groups(owners, state_owner, None if mirror is None else mirror[0])
@@ -300,6 +293,74 @@ def _mirror(model: LinearModel, vehicle: list[int], A: np.ndarray
             antisymmetric.append((np.eye(n)[i] - sign * np.eye(n)[j]) / math.sqrt(2.0))
     return images, [(np.column_stack(basis), parity) for basis, parity in ((symmetric, 1), (antisymmetric, -1))
                     if basis]
+
+
+def _participation(A: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The eigenvalues of ``A`` and the participation |vₖ wₖ| of each state k in each (columns; not yet normalised).
+
+    A simple eigenvalue's row w of V⁻¹ is its left eigenvector u divided by uᴴv, which does not need the other
+    eigenvectors (V⁻¹ does: one nearly parallel pair of a Jordan block spoils all of it). A multiple eigenvalue
+    (:func:`_clusters`) has eigenvectors that are any basis of its space — or, for a Jordan block, nearly parallel
+    ones — so only its spectral projector is determined: from the real Schur form reordered to put the cluster first,
+    decoupled by one Sylvester equation (T₁₁X − XT₂₂ = −T₁₂, P = Z [[I, −X], [0, 0]] Zᵀ), each member gets the
+    diagonal of that projector (for a complex cluster, of the real one that holds it and its conjugate)."""
+    values, left, right = linalg.eig(A, left=True, right=True)
+    scale = np.einsum("ki,ki->i", left.conj(), right)
+    share = np.abs(right * left.conj() / scale)
+    for cluster in _clusters(values, np.arange(values.size)):
+        centre = complex(values[cluster].mean())
+        radius = np.abs(values[cluster] - centre).max() + _MULTIPLE * abs(centre) + _floor(values)
+        picked = lambda re, im: abs(complex(re, im) - centre) <= radius or abs(complex(re, -im) - centre) <= radius
+        T, Z, k = linalg.schur(A, output="real", sort=picked)
+        if k != cluster.size * (1 if centre.imag == 0.0 else 2):
+            raise ValueError(f"the modes of A are not separable: the multiple eigenvalue {centre:.6g} could not be "
+                             "split from the others")
+        X = linalg.solve_sylvester(T[:k, :k], -T[k:, k:], -T[:k, k:])
+        projector = Z[:, :k] @ (Z[:, :k].T - X @ Z[:, k:].T)
+        values[cluster] = _one_value(values[cluster])
+        share[:, cluster] = np.abs(np.diag(projector))[:, None]
+    return values, share
+
+
+#: eigenvalues closer than this, relative to their size, are one multiple eigenvalue: round-off splits a double
+#: eigenvalue by about eps·|λ|, a Jordan block by about √eps·|λ| (1.5e-8); distinct modes of a vehicle lie 1e-4 and
+#: more apart
+_MULTIPLE = 1e-6
+
+
+def _clusters(values: np.ndarray, among: np.ndarray) -> list[np.ndarray]:
+    """The groups of two or more of ``values[among]`` within :data:`_MULTIPLE` of each other (transitively), as
+    indices into ``values``."""
+    floor = _floor(values)
+    group = {int(i): int(i) for i in among}
+
+    def root(i: int) -> int:
+        while group[i] != i:
+            i = group[i]
+        return i
+
+    for a in among:
+        for b in among:
+            if a < b and abs(values[a] - values[b]) <= max(_MULTIPLE * max(abs(values[a]), abs(values[b])), floor):
+                group[root(int(b))] = root(int(a))
+    members: dict[int, list[int]] = {}
+    for i in among:
+        members.setdefault(root(int(i)), []).append(int(i))
+    return [np.array(m) for m in members.values() if len(m) > 1]
+
+
+def _floor(values: np.ndarray) -> float:
+    """How close to 0 eigenvalues count as equal in absolute terms: round-off of the largest."""
+    return _MULTIPLE * 1e-6 * float(np.abs(values).max(initial=0.0))
+
+
+def _one_value(values: np.ndarray) -> np.ndarray:
+    """The members of a cluster as one eigenvalue, their mean; real if its imaginary part is below the cluster's
+    resolution (a real double eigenvalue that round-off made a complex pair)."""
+    mean = complex(values.mean())
+    if abs(mean.imag) <= _MULTIPLE * abs(mean):
+        mean = complex(mean.real, 0.0)
+    return np.full(values.shape, mean)
 
 
 #: natural frequencies closer than this, relative, are one (a double eigenvalue computed twice): their order is
