@@ -96,6 +96,7 @@ from __future__ import annotations
 
 import functools
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 from types import MappingProxyType
 
@@ -117,6 +118,11 @@ __all__ = ["Weighting", "WEIGHTINGS", "ISO_2631_1_TABLE_3", "ISO_8041_AT_100_RAD
            "sperling_index_from_psd", "CHOSEN_HOLD", "weight_signal", "ComfortSeries", "comfort_series"]
 
 _SQRT_HALF = 1.0 / math.sqrt(2.0)
+#: Where the upward step is 1: "low" frequency (EN 12299, BS 6841) or "high" (ISO 2631, ISO 8041).
+_STEP_UNITY = ("low", "high")
+#: The head of a linear acceleration's name, by the package's naming rule (railsusp_nb.symbolic.network): a
+#: displacement z_<point> [m] has the velocity zd_<point> [m/s] and the acceleration zdd_<point> [m/s²].
+_ACCELERATION_HEAD = "zdd"
 
 
 @dataclass(frozen=True)
@@ -124,7 +130,11 @@ class Weighting:
     """Parameters of one frequency weighting (frequencies in Hz): band limits ``f1``, ``f2`` with quality factors
     ``Q1``, ``Q2``; a–v transition ``f3``, ``f4``, ``Q4`` (``None``: no transition); upward step ``f5``, ``Q5``,
     ``f6``, ``Q6`` (``None``: no step); gain ``K`` for the step normalised as ``step_unity`` — ``"low"``:
-    H_s(0) = 1 (EN 12299, BS 6841), ``"high"``: H_s(∞) = 1 (ISO 2631, ISO 8041). ``source`` cites the constants."""
+    H_s(0) = 1 (EN 12299, BS 6841), ``"high"``: H_s(∞) = 1 (ISO 2631, ISO 8041). ``source`` cites the constants.
+
+    Checked on construction: every frequency, quality factor and K finite and > 0, 0 < f1 < f2, the transition's
+    three constants and the step's four each all given or all ``None``, ``step_unity`` one of ``"low"``, ``"high"``.
+    """
 
     name: str
     description: str
@@ -142,6 +152,26 @@ class Weighting:
     source: str
     Q1: float = _SQRT_HALF
     Q2: float = _SQRT_HALF
+
+    def __post_init__(self) -> None:
+        __tracebackhide__ = True
+        for name in ("name", "description", "source"):
+            _checks.instance(name, getattr(self, name), str, f"a text (the weighting's {name})")
+        for name in ("f1", "f2", "Q1", "Q2", "K"):
+            object.__setattr__(self, name, _checks.positive(name, getattr(self, name), "Hz" if name[0] == "f" else ""))
+        if not self.f1 < self.f2:
+            raise ValueError(f"f1 = {self.f1!r} Hz is not below f2 = {self.f2!r} Hz; valid: 0 < f1 < f2 (the high "
+                             "pass below the low pass)")
+        for stage, names in (("a-v transition", ("f3", "f4", "Q4")), ("upward step", ("f5", "Q5", "f6", "Q6"))):
+            given = [getattr(self, name) is not None for name in names]
+            if any(given) and not all(given):
+                values = ", ".join(f"{name} = {getattr(self, name)!r}" for name in names)
+                raise ValueError(f"the {stage} needs {', '.join(names)} all given or all None; got {values}")
+            if all(given):
+                for name in names:
+                    unit = "Hz" if name[0] == "f" else ""
+                    object.__setattr__(self, name, _checks.positive(name, getattr(self, name), unit))
+        _checks.choice("step_unity", self.step_unity, _STEP_UNITY, "normalisation of the upward step")
 
     def sections(self) -> list[tuple[np.ndarray, np.ndarray]]:
         """The stages as (numerator, denominator) polynomials in s, highest power first, every denominator monic
@@ -214,6 +244,22 @@ _NAMES = (*WEIGHTINGS, "sperling")
 def _name(weighting: object) -> str:
     __tracebackhide__ = True
     return _checks.choice("weighting", weighting, _NAMES, "weighting")
+
+
+def _acceleration(name: str, output: str, outputs: Sequence[str]) -> str:
+    """``output`` if it names a linear acceleration [m/s²] (``zdd_<point>``, or a signal derived from one such as
+    ``zdd_v_Wb``), else ``ValueError`` naming the parameter ``name`` and the accelerations among ``outputs``: the
+    weightings are defined on accelerations, and a deflection or velocity weighted as one gives a number that means
+    nothing."""
+    __tracebackhide__ = True
+    head = output.partition("_")[0]
+    if head != _ACCELERATION_HEAD:
+        angular = " (an angular acceleration, rad/s²)" if head.endswith("dd") else ""
+        accelerations = tuple(o for o in outputs if o.partition("_")[0] == _ACCELERATION_HEAD)
+        raise ValueError(f"{name} = {output!r} is not a linear acceleration{angular}; valid: an acceleration output "
+                         "[m/s²], by the package's naming rule zdd_<point> (the second time derivative of the "
+                         f"displacement z_<point>); here {accelerations if accelerations else 'there is none'}")
+    return output
 
 
 def _frequencies(f_hz: object) -> np.ndarray:
@@ -323,20 +369,25 @@ def weighted_system(system: LinearModel, weighting: str = "Wb", output: str = "z
     ordinary :class:`railsusp_nb.LinearModel` (``stationary_rms``, ``simulate``, ``output_psd`` work on it).
 
     Raises ``TypeError`` for a system that is not a LinearModel, ``ValueError`` for an unknown weighting or output,
-    or if the weighted output exists already."""
+    an output that is not a linear acceleration (``zdd_<point>`` by the package's naming rule; the weightings are
+    defined on accelerations [m/s²]), or if the weighted output exists already."""
     __tracebackhide__ = True
     _checks.instance("system", system, LinearModel, "a LinearModel, e.g. railsusp_nb.quarter_car(railsusp_nb.MK3)")
     name = _name(weighting)
+    _checks.instance("output", output, str, f"the name of an acceleration output, one of {system.outputs}")
     system.output_index(output)
+    _acceleration("output", output, system.outputs)
     if f"{output}_{name}" in system.outputs:
-        raise ValueError(f"system already has the output {output}_{name!s}: weight it once")
+        raise ValueError(f"system already has the output {output}_{name!s} (output = {output!r} weighted by "
+                         f"weighting = {name!r}); valid: a system without it — weight each output once")
     return series(system, _filter(name, output))
 
 
 @single_threaded
 def weighted_rms(system: LinearModel, track: RandomTrack, weighting: str = "Wb", output: str = "zdd_v") -> float:
     """Exact stationary r.m.s. of ``output`` of ``system`` weighted by ``weighting`` on ``track`` (covariance
-    analysis of :func:`weighted_system`; no sampling), in the output's unit (m/s² for ``zdd_v``)."""
+    analysis of :func:`weighted_system`; no sampling), in m/s². ``output`` must be a linear acceleration
+    (``zdd_<point>``; :func:`weighted_system` says why)."""
     weighted = weighted_system(system, weighting, output)
     name = f"{output}_{_name(weighting)}"
     return stationary_rms(weighted, track, (name,))[name]
@@ -353,7 +404,8 @@ def sperling_index(system: LinearModel, track: RandomTrack, output: str = "zdd_v
     W_z = (√2 a_B)^0.3 with a_B the B-weighted r.m.s. in cm/s², by covariance analysis (module docstring).
     Passenger perception (Table 4 of doi:10.1007/s40864-015-0007-8): 1 just noticeable, 2 clearly noticeable,
     2.5 more pronounced but not unpleasant, 3 strong, irregular but still tolerable, 3.25 very irregular, 3.5
-    extremely irregular, unpleasant, 4 extremely unpleasant, prolonged exposure harmful."""
+    extremely irregular, unpleasant, 4 extremely unpleasant, prolonged exposure harmful. ``ValueError`` for an output
+    that is not a linear acceleration (``zdd_<point>``)."""
     return _wz(weighted_rms(system, track, "sperling", output))
 
 
@@ -420,17 +472,54 @@ def _samples(name: str, seconds: object, fs: float, minimum: int) -> int:
     return n
 
 
+def _check_blocks(n: int, fs: float, steps: int, start: int, window: object, settle: object) -> None:
+    """``ValueError`` unless ``n`` samples at ``fs`` [Hz] hold one block of ``steps`` samples (``window`` [s]) after
+    ``start`` samples (``settle`` [s]), naming the parameter to change and its valid range for this record."""
+    __tracebackhide__ = True
+    if steps <= n - start:
+        return
+    record = f"the record holds {n} samples ({n / fs:.6g} s at fs = {fs:.6g} Hz)"
+    room = n - start
+    if start == 0 or steps > n:
+        limit = f"{room / fs:.6g} s" if room >= 1 else f"{n / fs:.6g} s with settle = 0 (this settle leaves no sample)"
+        raise ValueError(f"window = {window!r} s is too long: {record}, {max(0, room)} of them after settle = "
+                         f"{settle!r} s, shorter than one window of {steps} samples; valid range: {1 / fs:.6g} s to "
+                         f"{limit} (a whole number of samples)")
+    raise ValueError(f"settle = {settle!r} s leaves {max(0, n - start)} samples, shorter than one window of "
+                     f"{window!r} s ({steps} samples): {record}; valid range: 0 to {(n - steps) / fs:.6g} s")
+
+
 @dataclass(frozen=True)
 class ComfortSeries:
     """Consecutive ``window``-second r.m.s. values ``rms`` [m/s²] of an acceleration weighted by ``weighting``,
     each at the end time ``t`` [s] of its window: EN 12299's continuous comfort C_C(t), the 5 s running r.m.s. of the
     weighted acceleration, sampled once per window — the 5 s values from which the mean-comfort indices take their
-    percentiles."""
+    percentiles. Checked on construction: ``t`` increasing and finite, ``rms`` finite and >= 0, one value per time,
+    at least one; ``weighting`` a name of :data:`WEIGHTINGS` or ``"sperling"``; ``window`` > 0. The arrays are
+    copied and read-only."""
 
     t: np.ndarray
     rms: np.ndarray
     weighting: str
     window: float
+
+    def __post_init__(self) -> None:
+        __tracebackhide__ = True
+        t = _checks.array("t", self.t, unit="s").copy()
+        rms = _checks.array("rms", self.rms, minimum=0.0, unit="m/s^2").copy()
+        if rms.shape != t.shape:
+            raise ValueError(f"rms holds {rms.size} values and t {t.size} times; valid: one r.m.s. value per block "
+                             "end time")
+        if np.any(np.diff(t) <= 0.0):
+            k = int(np.flatnonzero(np.diff(t) <= 0.0)[0])
+            raise ValueError(f"t[{k + 1}] = {float(t[k + 1])!r} s does not follow t[{k}] = {float(t[k])!r} s; valid: "
+                             "increasing block end times")
+        _name(self.weighting)
+        object.__setattr__(self, "window", _checks.positive("window", self.window, "s"))
+        for a in (t, rms):
+            a.setflags(write=False)
+        object.__setattr__(self, "t", t)
+        object.__setattr__(self, "rms", rms)
 
     @property
     def rms_pct_g(self) -> np.ndarray:
@@ -448,21 +537,23 @@ def comfort_series(acc: Response | object, t: object = None, weighting: str = "W
     ``t`` [s] (or at the rate ``fs`` [Hz], its blocks then timed from 0) or a :class:`railsusp_nb.Response` (its ``t``
     and ``output``, default the body acceleration). A trailing part shorter than a block is dropped.
 
-    Raises ``TypeError``/``ValueError`` for a bad signal, grid or rate, a window or settle that is not a whole number
-    of samples, or a record shorter than settle plus one window."""
+    Raises ``TypeError``/``ValueError`` for a bad signal, grid or rate, a Response's output that is not a linear
+    acceleration (``zdd_<point>``), a window or settle that is not a whole number of samples, or a window longer
+    than the record after settle (each message gives the valid range for this record)."""
     __tracebackhide__ = True
     if isinstance(acc, Response):
         if t is not None or fs is not None:
             raise ValueError("give either a Response or an acceleration array with its t or fs, not both")
-        t, acc = acc.t, acc[output]
+        _checks.instance("output", output, str, "the name of an acceleration output of the response, e.g. 'zdd_v'")
+        samples = acc[output]
+        _acceleration("output", output, tuple(acc.y))
+        t, acc = acc.t, samples
     weighted = weight_signal(acc, t, weighting, fs=fs)
     rate = sample_rate(fs, t)
     steps = _samples("window", window, rate, minimum=1)
     start = _samples("settle", settle, rate, minimum=0)
+    _check_blocks(weighted.size, rate, steps, start, window, settle)
     count = (weighted.size - start) // steps
-    if count < 1:
-        raise ValueError(f"the record ({weighted.size} samples, {start} of them to settle) is shorter than one "
-                         f"window of {steps} samples")
     blocks = weighted[start: start + count * steps].reshape(count, steps)
     t0 = 0.0 if t is None else float(np.asarray(t, dtype=float)[0])
     # block m spans samples start + m·steps … start + (m+1)·steps − 1 and ends with the last one's step

@@ -2,9 +2,10 @@
 mean-comfort index N_MV by the standard method, and Sperling's W_z per axis, collected in a :class:`ComfortReport`.
 
 **Continuous comfort** C_c: the frequency-weighted acceleration (W_d longitudinally and laterally, W_b vertically;
-:func:`railsusp_nb.comfort_series` of :func:`railsusp_nb.weight_signal`, exact and without lag) and its plain r.m.s. over consecutive 5 s blocks,
-C_c = √(1/τ ∫ a_w² dt) with τ = 5 s — the rectangular mean of the definition, one value per block; those values are
-the ones whose percentiles the mean comfort takes. Two open implementations differ, and we do not follow them:
+:func:`railsusp_nb.comfort_series` of :func:`railsusp_nb.weight_signal`, exact and without lag) and its plain r.m.s.
+over consecutive 5 s blocks, C_c = √(1/τ ∫ a_w² dt) with τ = 5 s — the rectangular mean of the definition, one value
+per block; those values are the ones whose percentiles the mean comfort takes. Two open implementations differ, and
+we do not follow them:
 
 * comfpy (github.com/tobias-bettinger/comfpy, ``comfpy/en12299.py``) slides a 5 s window with an overlap of 0.1 s:
   its windows step by 4.9 s, so consecutive values share 0.1 s and a 5-minute zone yields 61 of them, not 60;
@@ -52,7 +53,7 @@ from types import MappingProxyType
 import numpy as np
 
 from . import _checks
-from .comfort import ComfortSeries, _samples, _wz, comfort_series, weight_signal
+from .comfort import ComfortSeries, _check_blocks, _samples, _wz, comfort_series, weight_signal
 from .recording import AXES, Recording
 from .sample_rate import evaluated_band, sample_rate
 from .threads import single_threaded
@@ -72,12 +73,27 @@ WINDOW_S = 5.0
 class MeanComfort:
     """EN 12299's mean comfort by the standard method over the axes given. ``p95``, ``p50``: axis → percentile of
     its 5 s values [m/s²]; ``count``: the number of 5 s values per axis; ``method``: the ``numpy.percentile``
-    method. ``n_mv`` exists only when all three axes are present; ``partial`` is the index over the axes present."""
+    method. ``n_mv`` exists only when all three axes are present; ``partial`` is the index over the axes present.
+    Checked on construction: the same axes in both, every value finite and >= 0, count >= 1."""
 
     p95: Mapping[str, float]
     p50: Mapping[str, float]
     count: int
     method: str
+
+    def __post_init__(self) -> None:
+        __tracebackhide__ = True
+        for name in ("p95", "p50"):
+            values = _checks.instance(name, getattr(self, name), Mapping, "a mapping of axes (x, y, z) to m/s^2")
+            if not values or any(axis not in AXES for axis in values):
+                raise ValueError(f"{name} holds the axes {list(values)}; valid: one or more of {AXES}")
+            checked = {axis: _checks.non_negative(f"{name}[{axis!r}]", values[axis], "m/s^2")
+                       for axis in AXES if axis in values}
+            object.__setattr__(self, name, MappingProxyType(checked))
+        if tuple(self.p50) != tuple(self.p95):
+            raise ValueError(f"p50 holds the axes {tuple(self.p50)} and p95 {tuple(self.p95)}; valid: the same axes")
+        object.__setattr__(self, "count", _checks.integer("count", self.count, minimum=1))
+        _checks.instance("method", self.method, str, "a numpy.percentile method name, e.g. 'linear'")
 
     @property
     def axes(self) -> tuple[str, ...]:
@@ -131,14 +147,15 @@ def mean_comfort(x: ComfortSeries | None = None, y: ComfortSeries | None = None,
     ``n_mv`` requires all three axes.
 
     Raises ``TypeError`` for a series that is not a ComfortSeries, ``ValueError`` if no axis is given, an axis has
-    the wrong weighting or window, the series are not simultaneous, or for an unknown method."""
+    the wrong weighting or window, the series are not simultaneous (block end times within 1e-6 of a window), or for
+    an unknown method. A :class:`railsusp_nb.ComfortSeries` holds finite values by construction."""
     __tracebackhide__ = True
     given = {axis: s for axis, s in zip(AXES, (x, y, z)) if s is not None}
     if not given:
         raise ValueError("give the continuous-comfort series of at least one axis (x, y, z)")
     for axis, series in given.items():
         _checks.instance(axis, series, ComfortSeries, "a ComfortSeries, e.g. from railsusp_nb.comfort_series")
-    reference = next(iter(given.values()))
+    first, reference = next(iter(given.items()))
     for axis, series in given.items():
         if series.weighting != EN12299_WEIGHTING[axis]:
             raise ValueError(f"{axis} is weighted by {series.weighting!r}; EN 12299 weights axis {axis} by "
@@ -146,15 +163,22 @@ def mean_comfort(x: ComfortSeries | None = None, y: ComfortSeries | None = None,
         if abs(series.window - WINDOW_S) > 1e-9:
             raise ValueError(f"{axis} has {series.window:g} s blocks; valid: the mean comfort takes 5 s r.m.s. "
                              "values")
-        if series.rms.size < 1:
-            raise ValueError(f"{axis} holds no 5 s values")
-        if series.t.shape != reference.t.shape or not np.allclose(series.t, reference.t):
-            raise ValueError("the axes' series must be simultaneous: the same number of 5 s blocks at the same times")
+        if series.t.shape != reference.t.shape or np.max(np.abs(series.t - reference.t)) > 1e-6 * WINDOW_S:
+            raise ValueError(f"{first} and {axis} are not simultaneous: {first} has {_blocks(reference)}, {axis} has "
+                             f"{_blocks(series)}; valid: the series of one record, the same blocks (the same "
+                             "settle) on every axis")
     _percentile_method(method)
     p95 = {a: float(np.percentile(s.rms, 95, method=method)) for a, s in given.items()}
     p50 = {a: float(np.percentile(s.rms, 50, method=method)) for a, s in given.items()}
     return MeanComfort(p95=MappingProxyType(p95), p50=MappingProxyType(p50), count=int(reference.rms.size),
                        method=method)
+
+
+def _blocks(series: ComfortSeries) -> str:
+    """The blocks of ``series`` in words: how many, and the first and last end times."""
+    n = series.t.size
+    return (f"1 block ending at {series.t[0]:.6g} s" if n == 1
+            else f"{n} blocks ending at {series.t[0]:.6g} s … {series.t[-1]:.6g} s")
 
 
 @single_threaded
@@ -166,13 +190,17 @@ def sperling_index_sampled(acc: object, t: object = None, axis: str = "z", settl
     f_a = 1.25 laterally. Raises ``ValueError`` for x (no longitudinal weighting), a bad axis, or a settle that leaves
     no samples."""
     __tracebackhide__ = True
+    _checks.instance("axis", axis, str, f"a vehicle axis with a Sperling weighting, one of {tuple(SPERLING_FACTOR)}")
     if axis not in SPERLING_FACTOR:
         raise ValueError(f"axis = {axis!r} has no Sperling weighting; valid: {tuple(SPERLING_FACTOR)} (Sperling's "
                          "method as sourced weights vertical and lateral motion only)")
     weighted = weight_signal(acc, t, "sperling", fs=fs)
-    start = _samples("settle", settle, sample_rate(fs, t), minimum=0)
+    rate = sample_rate(fs, t)
+    start = _samples("settle", settle, rate, minimum=0)
     if start >= weighted.size:
-        raise ValueError(f"settle = {settle!r} s leaves no samples of the record ({weighted.size} samples)")
+        raise ValueError(f"settle = {settle!r} s leaves no samples of the record ({weighted.size} samples, "
+                         f"{weighted.size / rate:.6g} s at fs = {rate:.6g} Hz); valid range: 0 to "
+                         f"{(weighted.size - 1) / rate:.6g} s")
     return _wz(SPERLING_FACTOR[axis] * math.sqrt(float(np.mean(weighted[start:] ** 2))))
 
 
@@ -214,12 +242,26 @@ def comfort_report(recording: Recording, settle: float = 0.0, method: str = "lin
     """The :class:`ComfortReport` of ``recording`` (any of the axes x, y, z), the first ``settle`` seconds left to
     the filters' start-up (the slowest transient, W_b's and W_d's 0.4 Hz high pass, decays as e^{−1.78 t}), the
     percentiles by ``method`` (:func:`mean_comfort`). Raises ``TypeError`` for a recording that is not a
-    :class:`railsusp_nb.Recording`, ``ValueError`` for a rate below 100 Hz or a record shorter than ``settle``
-    plus 5 s."""
+    :class:`railsusp_nb.Recording`, ``ValueError`` for a rate below 100 Hz, a rate at which 5 s is not a whole
+    number of samples, or a record shorter than ``settle`` plus 5 s (naming ``recording`` or ``settle`` and the valid
+    range)."""
     __tracebackhide__ = True
     _checks.instance("recording", recording, Recording, "a Recording, e.g. from railsusp_nb.read_recording")
     _percentile_method(method)
     t = recording.t
+    rate = sample_rate(recording.fs)
+    start = _samples("settle", settle, rate, minimum=0)
+    steps = round(WINDOW_S * rate)
+    if steps < 1 or abs(steps - WINDOW_S * rate) > 1e-6 * WINDOW_S * rate:
+        raise ValueError(f"recording has fs = {recording.fs:.6g} Hz, at which EN 12299's 5 s block is "
+                         f"{WINDOW_S * rate:.6g} samples; valid: a rate at which 5 s is a whole number of samples "
+                         "(resample the record, e.g. to 200 Hz)")
+    n = t.size
+    if steps > n:
+        raise ValueError(f"recording holds {n} samples ({n / rate:.6g} s at fs = {rate:.6g} Hz), shorter than one "
+                         f"window of EN 12299's {WINDOW_S:g} s; valid: a recording of at least {steps} samples "
+                         f"({WINDOW_S:g} s) after settle")
+    _check_blocks(n, rate, steps, start, WINDOW_S, settle)
     series = {axis: comfort_series(recording.acc[axis], t, EN12299_WEIGHTING[axis], WINDOW_S, settle=settle)
               for axis in recording.axes}
     sperling = {axis: sperling_index_sampled(recording.acc[axis], t, axis, settle)

@@ -9,6 +9,8 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from numbers import Real
 
+import numpy as np
+
 __all__ = ["Exercise", "Verdict", "EXERCISES", "register", "grade", "check"]
 
 
@@ -29,7 +31,8 @@ class Exercise:
 @dataclass(frozen=True)
 class Verdict:
     """The outcome of :func:`check`: ``status`` is ``"right"``, ``"wrong"`` or ``"unanswered"``; ``message`` is
-    what was printed."""
+    what was printed (for an answer of another kind than the exercise asks for — text where a number is expected, a
+    NaN, a list, … — what kind is expected)."""
 
     key: str
     status: str
@@ -78,24 +81,143 @@ def _shown(value: object) -> str:
     return f"{value:.4g}" if isinstance(value, float) else repr(value)
 
 
+def _short(value: object) -> str:
+    text = repr(value)
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
+def _is_bool(value: object) -> bool:
+    return isinstance(value, (bool, np.bool_))
+
+
+def _is_number(value: object) -> bool:
+    return isinstance(value, Real) and not _is_bool(value)
+
+
+def _finite(value: Real) -> bool:
+    try:
+        return math.isfinite(float(value))
+    except OverflowError:                 # float() of an int beyond float's range raises instead of giving inf
+        return False
+
+
+def _kind(expected: object, unit: str) -> str:
+    """The kind of answer ``expected`` is, in words for a student (never the value itself)."""
+    if isinstance(expected, str):
+        return "a word (text in quotes)"
+    if _is_bool(expected):
+        return "True or False"
+    if _is_number(expected):
+        return f"a number (a float{', in ' + unit if unit else ''})"
+    if isinstance(expected, (tuple, list)):
+        kinds = {_kind(e, "") for e in expected}
+        items = ("words (each text in quotes)" if kinds == {_kind("", "")} else "numbers" if kinds == {_kind(0.0, "")}
+                 else "answers")
+        return f"a tuple of {len(expected)} {items}, separated by commas in round brackets"
+    return f"a {type(expected).__name__}"
+
+
+def _described(answer: object) -> str:
+    """What ``answer`` is, in words for a student."""
+    if isinstance(answer, str):
+        return f"the text {_short(answer)}"
+    if _is_bool(answer):
+        return f"the truth value {answer}"
+    if isinstance(answer, complex):
+        return f"the complex number {answer!r}"
+    if _is_number(answer):
+        return f"the number {_shown(answer) if isinstance(answer, float) else _short(answer)}"
+    if isinstance(answer, (tuple, list)):
+        return f"a {type(answer).__name__} of {len(answer)} item{'' if len(answer) == 1 else 's'}, {_short(answer)}"
+    if isinstance(answer, np.ndarray):
+        return f"a NumPy array of shape {answer.shape}, {_short(answer)}"
+    return f"a {type(answer).__name__}, {_short(answer)}"
+
+
+def _advice(answer: object, expected: object) -> str:
+    """How to turn ``answer`` into the kind of ``expected``, where there is an obvious way; else ``""``."""
+    if _is_number(expected):
+        if isinstance(answer, str):
+            try:
+                float(answer)
+            except ValueError:
+                return ""
+            return " — remove the quotes"
+        if _is_number(answer):
+            return " — it is not a finite number; compute it again"
+        if isinstance(answer, complex):
+            return " — give its real part, answer.real"
+        if isinstance(answer, (tuple, list, np.ndarray)) and np.size(answer) == 1:
+            return " — give the number itself, float(...) of the one item"
+    if isinstance(expected, str) and _is_number(answer):
+        return " — put the word in quotes"
+    return ""
+
+
+def _malformed(answer: object, expected: object, unit: str) -> str | None:
+    """Why ``answer`` is not the kind of answer ``expected`` is (a sentence for a student), or ``None``."""
+    if isinstance(expected, str):
+        fits = isinstance(answer, str)
+    elif _is_bool(expected):
+        fits = _is_bool(answer)
+    elif _is_number(expected):
+        fits = _is_number(answer) and _finite(answer)
+    elif isinstance(expected, (tuple, list)):
+        if not isinstance(answer, (tuple, list)) or len(answer) != len(expected):
+            fits = False
+        else:
+            for k, (a, e) in enumerate(zip(answer, expected), start=1):
+                problem = _malformed(a, e, "")
+                if problem:
+                    return f"item {k} of the answer must be {_kind(e, '')}; you gave {_described(a)}{_advice(a, e)}"
+            return None
+    else:
+        return None
+    if fits:
+        return None
+    return f"the answer must be {_kind(expected, unit)}; you gave {_described(answer)}{_advice(answer, expected)}"
+
+
+def _exercise(key: object) -> Exercise:
+    """The registered exercise ``key``: ``TypeError`` for a key that is not a text, ``ValueError`` naming the
+    valid keys for an unknown one."""
+    __tracebackhide__ = True
+    _load_chapters()
+    valid = sorted(EXERCISES)
+    if not isinstance(key, str):
+        raise TypeError(f"exercise = {_short(key)} is not an exercise key; valid: a text such as '01.2', one of "
+                        f"{valid}")
+    if key not in EXERCISES:
+        chapter, _, number = key.partition(".")
+        padded = f"{chapter.zfill(2)}.{number}"
+        guess = f" (did you mean {padded!r}?)" if padded in EXERCISES else ""
+        raise ValueError(f"exercise = {key!r} is not an exercise of the workbook{guess}; valid: {valid}")
+    return EXERCISES[key]
+
+
 def grade(key: str, answer: object = None) -> Verdict:
     """The verdict on ``answer`` to exercise ``key``: a number is right within the exercise's relative tolerance;
-    a word, case aside; a tuple, element by element. ``None`` means not answered yet.
+    a word, case aside; a tuple, element by element. ``None`` means not answered yet. An answer of another kind than
+    the exercise asks for (text or a list where a number is expected, NaN, inf, True, a number where a word is
+    expected, a tuple of the wrong length) is ``"wrong"`` with a message that says what kind of answer is expected,
+    and nothing is raised, so that a student's check cell prints. ``TypeError`` for a key that is not a text,
+    ``ValueError`` (naming the valid keys) for an unknown key.
 
     >>> grade("00.1", None)
     Traceback (most recent call last):
     ...
     ValueError: exercise = '00.1' is not an exercise of the workbook; valid: ...
     """
-    _load_chapters()
-    if key not in EXERCISES:
-        raise ValueError(f"exercise = {key!r} is not an exercise of the workbook; valid: {sorted(EXERCISES)}")
-    exercise = EXERCISES[key]
+    __tracebackhide__ = True
+    exercise = _exercise(key)
     unit = f" {exercise.unit}" if exercise.unit else ""
     if answer is None:
         return Verdict(key, "unanswered", f"Exercise {key}: not answered yet — put your answer in the cell above "
                                           "and run both cells again.")
     expected = exercise.expected()
+    problem = _malformed(answer, expected, exercise.unit)
+    if problem:
+        return Verdict(key, "wrong", f"Exercise {key}: not yet — {problem}.")
     if _matches(answer, expected, exercise.rtol):
         return Verdict(key, "right", f"Exercise {key}: right — {_shown(answer)}{unit}.")
     hint = f" Hint: {exercise.hint}" if exercise.hint else ""
@@ -105,5 +227,7 @@ def grade(key: str, answer: object = None) -> Verdict:
 
 
 def check(key: str, answer: object = None) -> None:
-    """Print the verdict of :func:`grade` on ``answer`` to exercise ``key``: what a notebook's check cell calls."""
+    """Print the verdict of :func:`grade` on ``answer`` to exercise ``key``: what a notebook's check cell calls.
+    A malformed answer prints what kind of answer is expected; only a bad ``key`` raises."""
+    __tracebackhide__ = True
     print(grade(key, answer).message)

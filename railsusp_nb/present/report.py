@@ -9,6 +9,7 @@ from collections.abc import Sequence
 __all__ = ["text_table", "html_table"]
 
 _ALIGNMENTS = ("left", "right", "center")
+_KIND_WORDS = {"number": "a number", "integer": "an integer", "text": "a text"}
 
 
 def _sequence(name: str, value: object) -> list:
@@ -17,28 +18,60 @@ def _sequence(name: str, value: object) -> list:
     return list(value)
 
 
+def _spec_kinds(j: int, spec: object) -> tuple[str, ...]:
+    """The kinds of value (``"number"``, ``"integer"``, ``"text"``) the format spec ``formats[j]`` can format;
+    ``TypeError``/``ValueError`` naming it if it is not a spec or formats nothing."""
+    if not isinstance(spec, str):
+        raise TypeError(f"formats[{j}] = {spec!r:.60} is not a format spec; valid: a str such as '.3f' or '' (as is)")
+    kinds = []
+    for kind, probe in (("number", 1.5), ("integer", 1), ("text", "")):
+        try:
+            format(probe, spec)
+        except (TypeError, ValueError):
+            continue
+        kinds.append(kind)
+    if not kinds:
+        raise ValueError(f"formats[{j}] = {spec!r} is not a format spec of a number, an integer or a text; valid: "
+                         "a spec of Python's format() such as '.3f', '.4g', 'd', '>8' or '' (as is)")
+    return tuple(kinds)
+
+
 def _cells(header: Sequence[str], rows: Sequence[Sequence[object]], formats: Sequence[str] | None) -> list[list[str]]:
-    """The header and the formatted rows as strings, checked: every row has the header's length."""
+    """The header and the formatted rows as strings, checked: every row has the header's length, every spec formats
+    something, and every formatted cell is of a kind its spec formats (strings are printed as they are)."""
     header = _sequence("header", header)
     rows = [_sequence(f"rows[{k}]", row) for k, row in enumerate(_sequence("rows", rows))]
     formats = _sequence("formats", formats) if formats is not None else [""] * len(header)
     if len(formats) != len(header) or any(len(r) != len(header) for r in rows):
         raise ValueError(f"every row and formats must have {len(header)} columns, like header = {list(header)}")
+    kinds = [_spec_kinds(j, f) for j, f in enumerate(formats)]
     cells = [[str(h) for h in header]]
     for k, row in enumerate(rows):
         line = []
         for j, (v, f) in enumerate(zip(row, formats)):
+            if not f or isinstance(v, str):
+                line.append(str(v))
+                continue
+            where = f"rows[{k}][{j}] = {v!r:.60} (row {k}, column {str(header[j])!r})"
+            expected = " or ".join(_KIND_WORDS[kind] for kind in kinds[j] if not (kind == "integer" and
+                                                                                  "number" in kinds[j]))
+            # a truth value formats as 1.000 under a number's spec: a wrong number, not an error
+            if isinstance(v, bool) and "text" not in kinds[j]:
+                raise ValueError(f"{where} is a truth value, and {expected} is expected for formats[{j}] = {f!r}")
             try:
-                line.append(format(v, f) if f and not isinstance(v, str) else str(v))
-            except (TypeError, ValueError) as exc:
-                raise ValueError(f"formats[{j}] = {f!r} cannot format rows[{k}][{j}] = {v!r}: {exc}") from None
+                line.append(format(v, f))
+            except (TypeError, ValueError):
+                raise ValueError(f"{where} cannot be formatted: it is a {type(v).__name__}, and {expected} is expected "
+                                 f"for formats[{j}] = {f!r}; valid: a value of that kind, or a str (printed as it "
+                                 "is)") from None
         cells.append(line)
     return cells
 
 
 def text_table(header: Sequence[str], rows: Sequence[Sequence[object]], formats: Sequence[str] | None = None) -> str:
     """Rows as an aligned text table. ``formats`` gives a format spec per column (e.g. ``".3f"``); strings and
-    columns with an empty spec are printed as they are."""
+    columns with an empty spec are printed as they are. ``TypeError``/``ValueError`` naming the row and column of a
+    cell the column's spec cannot format (``None`` under ``".3f"``), and for a spec that formats nothing."""
     cells = _cells(header, rows, formats)
     widths = [max(len(r[i]) for r in cells) for i in range(len(cells[0]))]
 
