@@ -29,8 +29,9 @@ def test_kalman_gain_equals_python_control():
     Cm = PLANT.C[[PLANT.output_index("zdd_v"), PLANT.output_index("defl")]][:, keep]
     V = np.diag([0.5 * c.noise.acc ** 2, 0.5 * c.noise.defl ** 2])
     L, _, _ = control.lqe(problem.A, problem.g[:, None], Cm, np.array([[TRACK.intensity]]), V)
-    # two Riccati solvers on a filter with gains from 1e-3 to 1e7: agreement to 1e-7 relative
-    np.testing.assert_allclose(c.L, L, rtol=1e-7)
+    # two Riccati solvers on a filter with gains from 1e-3 to 1e7; ours (each measurement scaled by its noise) meets
+    # a 40-digit Newton–Kleinman solution to 4e-12, python-control's lqe differs from it by 1.06e-7 in one entry
+    np.testing.assert_allclose(c.L, L, rtol=2e-7)
 
 
 def test_lqg_is_a_controller_of_the_package(nominal):
@@ -47,7 +48,11 @@ def test_noisy_rms_without_noise_is_stationary_rms():
     system = rs.with_sensor_noise(PLANT, rs.Skyhook(30e3), ("zdd_v",))
     assert system.inputs == ("n_zdd_v",)
     rms = rs.noisy_rms(system, TRACK, {"n_zdd_v": 0.0})
-    assert rms["zdd_v"] == pytest.approx(SKY.acc, rel=1e-12) and rms["f_act"] == pytest.approx(SKY.force, rel=1e-12)
+    # SKY comes from ride_quality's fast path (A0 + c dA), rms from a solve of the same loop with the noise input:
+    # the first-order bound of test_control's fast-path test, ½ κ n eps per solve (κ = 2 ‖PQ‖_* ‖A‖/σ² = 1.6e2 and
+    # 3.7e2, n = 7) plus the extrapolation's perturbation and the Schur-basis cancellation, is 7.5e-13 for the
+    # acceleration and 1.9e-12 for the force
+    assert rms["zdd_v"] == pytest.approx(SKY.acc, rel=8e-13) and rms["f_act"] == pytest.approx(SKY.force, rel=2e-12)
 
 
 def test_accelerometer_noise_through_a_skyhook_adds_variance_by_a_psd_integral():

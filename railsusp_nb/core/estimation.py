@@ -53,11 +53,12 @@ from .control import Controller, close_loop
 from .interconnect import interconnect, rename
 from .lq import evaluate
 from .model import LinearModel, quarter_car
-from .optimal import STATE_SIGNALS, _arguments, h2_bound, h2_problem
+from .optimal import (_Q_RANGE, STATE_SIGNALS, _arguments, _check_deflection, _deflection_range, h2_bound,
+                      h2_problem)
 from .params import VehicleParams
 from .response import Response, simulate, uniform_step, zoh_filter
 from .ride import RIDE_OUTPUTS, RideQuality
-from .stationary import track_relative
+from .stationary import NotStableError, track_relative
 from .threads import single_threaded
 from .track import RandomTrack
 from .units import G_STANDARD, RmsDisplay
@@ -68,25 +69,62 @@ __all__ = ["SensorNoise", "LQG", "lqg_at_deflection", "with_sensor_noise", "nois
 #: What the LQG controller measures: body acceleration [m/s²] and secondary deflection z_v − z_b [m].
 MEASURES = ("zdd_v", "defl")
 
+_QUARTER_CAR_CONTROLLER = "a controller for the quarter car, e.g. railsusp_nb.Skyhook(30e3) or a railsusp_nb.LQG"
+_UG = 1e-6 * G_STANDARD
+#: Plausible noise densities of each sensor [SI/√Hz], with the reasons (:class:`SensorNoise`).
+_DENSITIES = {
+    "acc": (1e-4 * _UG, 1e7 * _UG, "(m/s^2)/sqrt(Hz)",
+            "1e-4 to 1e7 ug/sqrt(Hz): from the self-noise of a broadband seismometer, of the order of 1e-9 "
+            "(m/s^2)/sqrt(Hz), the quietest accelerometers there are, to 10 g r.m.s. in a 1 Hz band, beyond the full "
+            "scale of an accelerometer (an instrument that measures nothing)"),
+    "defl": (1e-12, 0.1, "m/sqrt(Hz)",
+             "1e-12 to 0.1 m/sqrt(Hz): from the quietest capacitive displacement sensors to 0.1 m r.m.s. in a 1 Hz "
+             "band, the whole working travel of a secondary suspension (a transducer that measures nothing)"),
+}
+#: The largest fictitious actuator-noise intensity [N²·s] of loop-transfer recovery: the Kalman gains then reach
+#: ~1e9, and at 1e14 the loop at the loose end of q can no longer be certified stable.
+_RECOVERY_MAX = 1e12
+
 
 @dataclass(frozen=True)
 class SensorNoise:
     """One-sided amplitude spectral densities of white sensor noise: ``acc`` [(m/s²)/√Hz] of the body
     accelerometer (default 25 µg/√Hz, a low-noise MEMS part) and ``defl`` [m/√Hz] of the deflection transducer
-    (default 1 µm/√Hz, an assumption; module docstring)."""
+    (default 1 µm/√Hz, an assumption; module docstring).
+
+    Valid ranges, what sensors can be: ``acc`` 1e−4 … 1e7 µg/√Hz (9.8e−10 … 98 (m/s²)/√Hz), from a broadband
+    seismometer's self-noise (of the order of 1e−9 (m/s²)/√Hz, the quietest accelerometers there are) to 10 g r.m.s.
+    in a 1 Hz band, beyond an accelerometer's full scale; ``defl`` 1e−12 … 0.1 m/√Hz, from the quietest capacitive
+    displacement sensors to 0.1 m r.m.s. in a 1 Hz band, a secondary suspension's whole travel. (Quieter than about
+    0.03 of the default, an LQG's slow Kalman pole comes so close to 0 that its loop cannot be certified stable:
+    :class:`NoiseSweep`.)"""
 
     acc: float = 25e-6 * G_STANDARD
     defl: float = 1e-6
 
     def __post_init__(self) -> None:
         __tracebackhide__ = True
-        object.__setattr__(self, "acc", _checks.positive("acc", self.acc, "(m/s^2)/sqrt(Hz)"))
-        object.__setattr__(self, "defl", _checks.positive("defl", self.defl, "m/sqrt(Hz)"))
+        for name, (low, high, unit, valid) in _DENSITIES.items():
+            x = _checks.positive(name, getattr(self, name), unit)
+            if not low <= x <= high:
+                raise ValueError(f"{name} = {getattr(self, name)!r} {unit} is out of range; valid range: {valid}")
+            object.__setattr__(self, name, x)
+
+    def factor_range(self) -> tuple[float, float]:
+        """The factors on both densities that keep them within their valid ranges (:meth:`scaled`)."""
+        low = max(_DENSITIES[name][0] / getattr(self, name) for name in _DENSITIES)
+        high = min(_DENSITIES[name][1] / getattr(self, name) for name in _DENSITIES)
+        return low, high
 
     def scaled(self, factor: float) -> "SensorNoise":
-        """Both densities times ``factor`` (> 0)."""
+        """Both densities times ``factor``, within :meth:`factor_range` (both densities stay plausible)."""
         __tracebackhide__ = True
         factor = _checks.positive("factor", factor)
+        low, high = self.factor_range()
+        if not low <= factor <= high:
+            raise ValueError(f"factor = {factor!r} is out of range; valid range: {low:.3g} to {high:.3g}, the factors "
+                             f"that keep acc = {self.acc:.3g} (m/s^2)/sqrt(Hz) and defl = {self.defl:.3g} m/sqrt(Hz) "
+                             "within SensorNoise's valid ranges")
         return SensorNoise(self.acc * factor, self.defl * factor)
 
     @property
@@ -116,7 +154,14 @@ class LQG:
     [s⁻⁴] on E[defl²], Kalman filter for the sensor ``noise`` and, with ``recovery`` [N²·s] > 0, a fictitious white
     actuator-force noise of that intensity (loop-transfer recovery). A controller like any other: its
     :meth:`realisation` measures ``zdd_v`` and ``defl`` and drives ``f_act``. ``K`` (LQ gain) and ``L`` (Kalman
-    gain) are over the track-relative state :data:`railsusp_nb.core.optimal.STATE_SIGNALS`."""
+    gain) are over the track-relative state :data:`railsusp_nb.core.optimal.STATE_SIGNALS`.
+
+    Valid ranges: ``q`` 1e−12 … 1e8 s⁻⁴, the multipliers over which the bound's Riccati solution is reliable
+    (:data:`railsusp_nb.core.optimal._Q_RANGE`: follow frequencies q^{1/4} of 1e−3 to 1e2 rad/s; outside, the
+    solution loses its accuracy and fails a few decades further on); ``recovery`` 0 … 1e12 N²·s (beyond it the
+    Kalman gains exceed ~1e9 and the loop can no longer be certified stable). Both gains are computed on
+    construction: a filter the Riccati solver cannot produce raises ``ValueError`` naming ``noise`` and
+    ``recovery``."""
 
     params: VehicleParams
     track: RandomTrack
@@ -127,9 +172,20 @@ class LQG:
     def __post_init__(self) -> None:
         __tracebackhide__ = True
         _arguments(self.params, self.track, None)
-        object.__setattr__(self, "q", _checks.positive("q", self.q, "1/s^4"))
+        q = _checks.positive("q", self.q, "1/s^4")
+        if not _Q_RANGE[0] <= q <= _Q_RANGE[1]:
+            raise ValueError(f"q = {self.q!r} 1/s^4 is out of range; valid range: {_Q_RANGE[0]:g} to {_Q_RANGE[1]:g} "
+                             "1/s^4, the multipliers over which the bound's Riccati solution is reliable (follow "
+                             "frequencies q^(1/4) of 1e-3 to 1e2 rad/s)")
+        object.__setattr__(self, "q", q)
         _checks.instance("noise", self.noise, SensorNoise, "a SensorNoise, e.g. railsusp_nb.SensorNoise()")
-        object.__setattr__(self, "recovery", _checks.non_negative("recovery", self.recovery, "N^2*s"))
+        object.__setattr__(self, "recovery", _checks.within("recovery", self.recovery, 0.0, _RECOVERY_MAX, "N^2*s"))
+        try:
+            self._gains
+        except (ValueError, linalg.LinAlgError) as error:
+            raise ValueError(f"no Kalman filter for noise = {self.noise} with recovery = {self.recovery!r} N^2*s: "
+                             f"its Riccati equation has no reliable solution ({error}); valid: the ranges of "
+                             "SensorNoise and recovery") from None
 
     @functools.cached_property
     @single_threaded
@@ -140,10 +196,13 @@ class LQG:
         keep = np.array([s not in model.tracks.values() for s in model.states])
         rows = [model.output_index(name) for name in MEASURES]
         Cm, Dm = model.C[rows][:, keep], model.D[rows, 0]
-        V = np.diag([0.5 * self.noise.densities[name] ** 2 for name in MEASURES])
+        # each measurement divided by its noise's standard intensity: the filter's Riccati equation then has unit
+        # measurement weight, however far apart the two densities are (in their different units)
+        root_v = np.array([math.sqrt(0.5) * self.noise.densities[name] for name in MEASURES])
+        Cs = Cm / root_v[:, None]
         process = problem.W * np.outer(problem.g, problem.g) + self.recovery * np.outer(problem.b, problem.b)
-        Sigma = linalg.solve_continuous_are(problem.A.T, Cm.T, process, V)
-        L = Sigma @ Cm.T @ np.linalg.inv(V)
+        Sigma = linalg.solve_continuous_are(problem.A.T, Cs.T, process, np.eye(len(MEASURES)))
+        L = Sigma @ Cs.T / root_v[None, :]
         A_k = problem.A + np.outer(problem.b, K) - L @ Cm - np.outer(L @ Dm, K)
         for array in (K, L, A_k):
             array.setflags(write=False)
@@ -178,12 +237,22 @@ class LQG:
 def with_sensor_noise(model: LinearModel, controller: Controller, noisy: tuple[str, ...]) -> LinearModel:
     """``controller`` closed around ``model`` with additive sensor noise on the measured signals ``noisy``: each
     becomes an external input ``n_<signal>`` (in the signal's unit) of the closed loop, through a sensor block
-    between the plant's output and the controller. Raises ``ValueError`` for a signal the controller does not
-    measure and :class:`railsusp_nb.NotStableError` for an unstable loop."""
+    between the plant's output and the controller. ``model`` is a plant on one track input (the quarter car).
+    Raises ``ValueError`` for a signal the controller does not measure, a controller without a realisation of its own
+    (a coach's modal skyhook) or a plant on several track inputs, and :class:`railsusp_nb.NotStableError` for an
+    unstable loop."""
     __tracebackhide__ = True
     _checks.instance("model", model, LinearModel, "a LinearModel, e.g. railsusp_nb.quarter_car(railsusp_nb.MK3)")
     _checks.instance("controller", controller, Controller, "a controller with realisation()")
-    block = controller.realisation()
+    if len(model.tracks) != 1:
+        raise ValueError(f"model has {len(model.tracks)} track inputs {tuple(model.tracks)}: sensor noise in the loop "
+                         "is modelled for a plant on one track input (its stationary r.m.s. by noisy_rms); valid: "
+                         "the quarter car, railsusp_nb.quarter_car(params)")
+    try:
+        block = controller.realisation()
+    except ValueError as error:
+        raise ValueError(f"controller = {controller!r:.100} has no realisation of its own ({error}); valid: "
+                         f"{_QUARTER_CAR_CONTROLLER}") from None
     noisy = _checks.names("noisy", noisy, block.inputs)
     measured = {name: f"{name}_meas" for name in noisy}
     k = len(noisy)
@@ -233,18 +302,28 @@ def noisy_rms(system: LinearModel, track: RandomTrack, noise: Mapping[str, float
 def noisy_ride_quality(params: VehicleParams, controller: Controller, track: RandomTrack,
                        noise: SensorNoise = SensorNoise()) -> RideQuality:
     """:func:`railsusp_nb.ride_quality` of ``controller`` with ``noise`` on every measured signal it has a density
-    for (the body acceleration and the deflection; an ideal skyhook's velocity has none), exact."""
+    for (the body acceleration and the deflection; an ideal skyhook's velocity has none), exact. Raises
+    ``ValueError`` naming ``controller`` for one that is not a quarter car's, :class:`railsusp_nb.NotStableError`
+    naming it for one that does not stabilise the loop."""
     __tracebackhide__ = True
     _arguments(params, track, None)
     _checks.instance("noise", noise, SensorNoise, "a SensorNoise")
     _checks.instance("controller", controller, Controller, "a controller with realisation()")
-    noisy = tuple(name for name in controller.realisation().inputs if name in noise.densities)
     plant = quarter_car(params)
-    if not noisy:
-        rms = noisy_rms(close_loop(plant, controller), track, {})
-    else:
-        system = with_sensor_noise(plant, controller, noisy)
-        rms = noisy_rms(system, track, {f"n_{name}": noise.densities[name] for name in noisy})
+    try:
+        noisy = tuple(name for name in controller.realisation().inputs if name in noise.densities)
+    except ValueError as error:
+        raise ValueError(f"controller = {controller!r:.100} has no realisation of its own ({error}); valid: "
+                         f"{_QUARTER_CAR_CONTROLLER}") from None
+    try:
+        if not noisy:
+            rms = noisy_rms(close_loop(plant, controller), track, {})
+        else:
+            system = with_sensor_noise(plant, controller, noisy)
+            rms = noisy_rms(system, track, {f"n_{name}": noise.densities[name] for name in noisy})
+    except NotStableError as error:
+        raise NotStableError(f"controller = {controller!r:.100} does not stabilise the quarter car with these params "
+                             f"({error}); valid: a stabilising controller") from None
     return RideQuality(acc=rms["zdd_v"], defl=rms["defl"], force=rms["f_act"])
 
 
@@ -274,31 +353,57 @@ def lqg_at_deflection(params: VehicleParams, track: RandomTrack, defl_rms: float
                       recovery: float = 0.0) -> LQG:
     """The :class:`LQG` whose closed loop, sensor noise included, has r.m.s. deflection ``defl_rms`` [m] on
     ``track``: Brent's method on log q (the deflection falls monotonically with q, module docstring), bracketed
-    outwards from the bound's q at the same deflection, to 1e−12 in log q. Raises ``ValueError`` if no q in
-    1e−6 … 1e12 s⁻⁴ reaches the budget (the noise hides too much of the state to hold the deflection that low)."""
+    outwards from the bound's q at the same deflection, to 1e−12 in log q, inside the bound's reliable range of q
+    (1e−12 … 1e8 s⁻⁴ for MK III). ``defl_rms`` must lie in :func:`railsusp_nb.h2_bound`'s range and between the LQG loop's
+    deflections at the ends of that range of q; otherwise ``ValueError`` names it, its value and the range (too
+    tight: the noise hides too much of the state to hold the deflection that low)."""
     __tracebackhide__ = True
     _arguments(params, track, None)
     target = _checks.positive("defl_rms", defl_rms, "m")
     _checks.instance("noise", noise, SensorNoise, "a SensorNoise, e.g. railsusp_nb.SensorNoise()")
+    recovery = _checks.within("recovery", recovery, 0.0, _RECOVERY_MAX, "N^2*s")
+    _check_deflection(params, track, target)
+    _, loosest, q_low, q_high = _deflection_range(params, track)       # the reliable part of _Q_RANGE
+    lo_q, hi_q = math.log(q_low), math.log(q_high)
+
+    def q_at(log_q: float) -> float:
+        return min(max(math.exp(log_q), q_low), q_high)     # exp(log q) may round past an end
 
     @functools.lru_cache(maxsize=None)
     def excess(log_q: float) -> float:
-        controller = LQG(params, track, math.exp(log_q), noise, recovery)
-        return math.log(noisy_ride_quality(params, controller, track, noise).defl / target)
+        controller = LQG(params, track, q_at(log_q), noise, recovery)
+        try:
+            defl = noisy_ride_quality(params, controller, track, noise).defl
+        except NotStableError as error:
+            raise NotStableError(f"the LQG loop at q = {math.exp(log_q):.4g} 1/s^4 with noise = {noise} cannot be "
+                                 f"certified stable ({error}); valid: noise densities above about 0.03 of the "
+                                 "default (their slow Kalman pole then keeps clear of 0)") from None
+        return math.log(defl / target)
 
-    lo = hi = math.log(h2_bound(params, track, target).q)   # quiet sensors: the same q
+    def reach(log_q: float) -> float | None:
+        try:
+            return target * math.exp(excess(log_q))
+        except ValueError:          # no certifiably stable loop at that end
+            return None
+
+    lo = hi = min(max(math.log(h2_bound(params, track, target).q), lo_q), hi_q)   # quiet sensors: the same q
     step = math.log(4.0)
-    while excess(lo) < 0.0 and lo > math.log(1e-6):
-        lo -= step
-    while excess(hi) > 0.0 and hi < math.log(1e12):
-        hi += step
+    while excess(lo) < 0.0 and lo > lo_q:
+        lo = max(lo - step, lo_q)
+    while excess(hi) > 0.0 and hi < hi_q:
+        hi = min(hi + step, hi_q)
     if excess(lo) >= 0.0 >= excess(hi):
-        return LQG(params, track, math.exp(optimize.brentq(excess, lo, hi, xtol=1e-12, rtol=1e-12)), noise,
-                   recovery)
-    least = target * math.exp(excess(hi))
-    raise ValueError(f"defl_rms = {defl_rms!r} m is out of reach with {noise}: the LQG closed loop's r.m.s. "
-                     f"deflection stays above about {least:.4g} m up to q = 1e12 1/s^4; valid: defl_rms > "
-                     f"{least:.4g} m, or quieter sensors")
+        return LQG(params, track, q_at(optimize.brentq(excess, lo, hi, xtol=1e-12, rtol=1e-12)), noise, recovery)
+    tight, loose = reach(hi_q), reach(lo_q)
+    if loose is not None:               # and no looser than the bound's own range (h2_bound)
+        loose = min(loose, loosest)
+    why = ("looser than the LQG loop's deflection at the smallest q" if excess(lo) < 0.0 else
+           "out of reach: the noise hides too much of the state to hold the deflection that low")
+    ends = (f"{tight:.4g} to {loose:.4g} m" if tight is not None and loose is not None else
+            f"up to {loose:.4g} m" if loose is not None else f"from {tight:.4g} m" if tight is not None else "none")
+    raise ValueError(f"defl_rms = {defl_rms!r} m is {why} with {noise}; valid range: {ends} (the LQG loop's "
+                     f"deflections at q = {q_high:g} and {q_low:g} 1/s^4, where it can be certified "
+                     "stable), or other sensors")
 
 
 @dataclass(frozen=True, eq=False)
@@ -320,15 +425,25 @@ class NoiseSweep(RmsDisplay):
 @single_threaded
 def noise_sweep(params: VehicleParams, track: RandomTrack, defl_rms: float, factors: object,
                 noise: SensorNoise = SensorNoise()) -> NoiseSweep:
-    """:func:`lqg_at_deflection` at ``defl_rms`` [m] for ``noise`` scaled by each of ``factors`` (> 0, e.g. decades
-    1e−3 … 1e3)."""
+    """:func:`lqg_at_deflection` at ``defl_rms`` [m] (> 0, in :func:`railsusp_nb.h2_bound`'s range) for ``noise``
+    scaled by each of ``factors`` (a 1-D array or a scalar, e.g. decades 1e−1 … 1e3, within
+    :meth:`SensorNoise.factor_range`)."""
     __tracebackhide__ = True
+    _arguments(params, track, None)
+    target = _checks.positive("defl_rms", defl_rms, "m")
+    _checks.instance("noise", noise, SensorNoise, "a SensorNoise, e.g. railsusp_nb.SensorNoise()")
+    _check_deflection(params, track, target)
     f = _checks.array("factors", factors, minimum=0.0, strict=True)
+    low, high = noise.factor_range()
+    outside = f[(f < low) | (f > high)]
+    if outside.size:
+        raise ValueError(f"factors holds {float(outside[0])!r}, out of range; valid range: {low:.3g} to {high:.3g}, "
+                         f"the factors that keep {noise} within SensorNoise's valid ranges")
     rows = []
     for factor in f:
         scaled = noise.scaled(float(factor))
         try:
-            controller = lqg_at_deflection(params, track, defl_rms, scaled)
+            controller = lqg_at_deflection(params, track, target, scaled)
         except ValueError:
             rows.append((False, math.nan, math.nan, math.nan, math.nan))
             continue

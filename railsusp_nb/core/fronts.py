@@ -51,7 +51,8 @@ SKYHOOK_FAMILIES = (
 class BoundFront(RmsDisplay):
     """The bound at each deflection budget ``budget`` [m]: r.m.s. ``defl`` [m] (the budget where it binds, below it
     where the force budget binds alone), ``acc`` [m/s²] (weighted by ``weighting`` if set), ``acc_unweighted``,
-    ``force`` [N], multipliers ``q``, ``r``; ``force_rms`` the force budget [N] or None."""
+    ``force`` [N], multipliers ``q``, ``r``; ``force_rms`` the force budget [N] or None; ``active`` the budgets that
+    bind at each point (:attr:`railsusp_nb.Bound.active`: a budget not named does not bind there)."""
 
     budget: np.ndarray
     defl: np.ndarray
@@ -62,25 +63,29 @@ class BoundFront(RmsDisplay):
     r: np.ndarray
     weighting: str | None
     force_rms: float | None
+    active: tuple[tuple[str, ...], ...] = ()
 
 
 @single_threaded
 def bound_front(params: VehicleParams, track: RandomTrack, defl_rms: object, force_rms: float | None = None,
                 weighting: str | None = None) -> BoundFront:
     """:func:`railsusp_nb.h2_bound` at every deflection budget of ``defl_rms`` [m] (a 1-D array of finite values
-    > 0), each solve started from the previous point's multipliers."""
+    > 0 in :func:`railsusp_nb.h2_bound`'s range; a scalar counts as one budget, as everywhere in the package), each
+    solve started from the previous point's multipliers. Every budget is checked before the first solve."""
     __tracebackhide__ = True
     weighting = _arguments(params, track, weighting)
     d = _checks.array("defl_rms", defl_rms, minimum=0.0, strict=True, unit="m")
-    rows, start = [], None
-    for value in d:
-        budgets = _budgets(float(value), force_rms, weighting)
+    checked = [_budgets(params, track, float(value), force_rms, weighting) for value in d]
+    rows, active, start = [], [], None
+    for budgets in checked:
         b = _bound(params, track, budgets, weighting, start)
         start = np.array([b.q] + ([b.r] if "force" in budgets else []))
         rows.append((b.defl, b.acc, b.acc_unweighted, b.force, b.q, b.r))
+        active.append(b.active)
     t = np.array(rows)
     return BoundFront(budget=d, defl=t[:, 0], acc=t[:, 1], acc_unweighted=t[:, 2], force=t[:, 3], q=t[:, 4],
-                      r=t[:, 5], weighting=weighting, force_rms=None if force_rms is None else float(force_rms))
+                      r=t[:, 5], weighting=weighting, force_rms=None if force_rms is None else float(force_rms),
+                      active=tuple(active))
 
 
 @dataclass(frozen=True, eq=False)
@@ -103,9 +108,11 @@ class SkyhookFront(RmsDisplay):
 def skyhook_front(params: VehicleParams, track: RandomTrack, c_sky: object, fc: float | None = None,
                   zeta: float = 0.7, actuator_hz: float | None = None, weighting: str | None = None,
                   label: str = "") -> SkyhookFront:
-    """The family ``Skyhook(c, fc, zeta, actuator_hz)`` for every c in ``c_sky`` [N·s/m]."""
+    """The family ``Skyhook(c, fc, zeta, actuator_hz)`` for every c in ``c_sky`` [N·s/m], named ``label`` (a string,
+    for a legend)."""
     __tracebackhide__ = True
     weighting = _arguments(params, track, weighting)
+    _checks.instance("label", label, str, "a string, e.g. 'practical, f_c = 0.1 Hz'")
     if weighting is None:
         s = sweep(params, track, c_sky, None if fc is None else [fc], zeta, actuator_hz=actuator_hz)
         return SkyhookFront(label=label, fc=fc, actuator_hz=actuator_hz, c_sky=s.c_sky, acc=s.acc, defl=s.defl,
@@ -155,13 +162,24 @@ def headline(params: VehicleParams, track: RandomTrack, weighting: str | None = 
     """The headline at the passive vehicle's deflection and at ``skyhook``'s: how many times lower the bound's
     acceleration is than the reference's at the same deflection. With ``weighting`` (e.g. "Wb") the weighted
     accelerations are compared, and the weighted bound — singular without a force budget — gets the force the
-    unweighted bound uses at that deflection."""
+    unweighted bound uses at that deflection. ``skyhook`` must use force (c_sky > 0) and stabilise the loop;
+    ``ValueError`` (:class:`railsusp_nb.NotStableError`) naming it otherwise."""
     __tracebackhide__ = True
     weighting = _arguments(params, track, weighting)
     _checks.instance("skyhook", skyhook, Skyhook, "a Skyhook, e.g. railsusp_nb.Skyhook(30e3)")
+    if skyhook.c_sky == 0.0:
+        raise ValueError(f"skyhook = {skyhook!r} has c_sky = 0: the reference skyhook then uses no force and is the "
+                         "passive vehicle, with no force to hold the bound to; valid: a skyhook with c_sky > 0 N*s/m, "
+                         "e.g. railsusp_nb.Skyhook(30e3)")
     rows = []
     for name, controller in (("passive", None), (f"skyhook {skyhook.c_sky / 1e3:g} kN·s/m", skyhook)):
-        ref = ride_quality(params, controller, track, weighting)
+        try:
+            ref = ride_quality(params, controller, track, weighting)
+        except NotStableError as error:
+            if controller is None:
+                raise
+            raise NotStableError(f"skyhook = {skyhook!r} does not stabilise the quarter car with these params "
+                                 f"({error}); valid: a stabilising reference skyhook") from None
         plain = h2_bound(params, track, ref.defl)
         b = plain if weighting is None else h2_bound(params, track, ref.defl, plain.force, weighting)
         equal = None if controller is None else h2_bound(params, track, ref.defl, ref.force, weighting)

@@ -20,8 +20,11 @@ covariance (A_cl X + X A_clᵀ + W g gᵀ = 0) and e_k = c_k + d_k K the closed-
   multiplier E[s₀²] = J − λ ∂J/∂λ is non-decreasing (dE[s₀²]/dλ = −λ ∂²J/∂λ² >= 0).
 
 The Riccati equation is solved by the ordered real Schur form of the Hamiltonian matrix (Laub 1979) after the cross
-term is removed and the input scaled to R = 1, then refined by one Newton–Kleinman step; the Lyapunov equations by
-Bartels–Stewart (LAPACK dtrsyl) on one real Schur form of A_cl. SI units throughout; nothing here knows the vehicle.
+term is removed — its weight formed from the signals' factors, without cancellation — and the input scaled to R = 1,
+then refined by Newton–Kleinman steps on the cross-term-free problem; the Lyapunov equations by Bartels–Stewart
+(LAPACK dtrsyl) on one real Schur form of A_cl. One binding budget is met by a safeguarded Newton iteration inside
+a given range of its multiplier, several by Newton's method on all of them. SI units throughout; nothing here knows
+the vehicle.
 """
 
 from __future__ import annotations
@@ -132,30 +135,60 @@ def observability_gramian(T: np.ndarray, Z: np.ndarray, M: np.ndarray) -> np.nda
     return _sylvester(T, Z, M, "a")
 
 
-def lqr_gain(A: np.ndarray, b: np.ndarray, Q: np.ndarray, R: float, N: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def lqr_gain(A: np.ndarray, b: np.ndarray, Q: np.ndarray, R: float, N: np.ndarray,
+             Qr: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
     """Stabilising solution P and gain K (u = K x) of the single-input LQ problem with cost xᵀQx + 2xᵀN u + R u²,
     R > 0: ``K = −(bᵀP + Nᵀ)/R``. Ordered Schur form of the Hamiltonian of the cross-term-free problem
-    (A − b Nᵀ/R, Q − N Nᵀ/R) with the input scaled to unit weight, then one Newton–Kleinman step (Kleinman 1968: P
-    from the Lyapunov equation of the Schur gain's closed loop), which takes the mean squares of problems with a
-    small force weight from ~1e−6 to ~1e−10 relative accuracy. Raises ``ValueError`` if the Hamiltonian has
-    eigenvalues on the imaginary axis (no stabilising solution)."""
+    (A − b Nᵀ/R, Qr = Q − N Nᵀ/R) with the input scaled to unit weight, then Newton–Kleinman steps on that problem
+    (Kleinman 1968: P from the Lyapunov equation of the current gain's closed loop) until the gain stops changing.
+
+    ``Qr`` may be passed by a caller that has it without cancellation (:func:`evaluate` forms it from the signals'
+    factors): when the objective depends on the input directly, Q and N Nᵀ/R nearly cancel — the controller
+    cancels the air spring — and Q − N Nᵀ/R formed in floating point keeps an error of ~1e−16 of Q, which is all
+    of Qr once the remaining weight (q c_dᵀc_d, loose budgets) is that small. The Schur step's stable subspace is
+    ill-conditioned when the stable and anti-stable eigenvalues approach each other (the slow pair ±q^{1/4}); the
+    Kleinman steps, on the reduced problem, take the gain from there to the Lyapunov solver's round-off (the first
+    step alone gives ~1e−10 relative in the mean squares of a problem with a small force weight).
+
+    Raises ``ValueError`` if the Hamiltonian has eigenvalues on (or, to round-off, indistinguishable from) the
+    imaginary axis, or the Riccati solution does not stabilise: no reliable stabilising solution."""
     n = A.shape[0]
     if not R > 0.0:
         raise ValueError(f"R = {R!r} must be > 0 (a regular LQ problem)")
+    Ar = A - np.outer(b, N) / R
+    if Qr is None:
+        Qr = Q - np.outer(N, N) / R
     scale = 1.0 / math.sqrt(R)
-    bs, Ns = b * scale, N * scale            # u = scale·v: the v-problem has unit input weight
-    Ar = A - np.outer(bs, Ns)
-    Qr = Q - np.outer(Ns, Ns)
+    bs = b * scale                               # u = scale·v: the v-problem has unit input weight
     hamiltonian = np.block([[Ar, -np.outer(bs, bs)], [-Qr, -Ar.T]])
-    _, U, sdim = linalg.schur(hamiltonian, sort="lhp")
+    if not np.all(np.isfinite(hamiltonian)):
+        raise ValueError("the Hamiltonian matrix is not finite: the weights overflow")
+    try:
+        _, U, sdim = linalg.schur(hamiltonian, sort="lhp")
+    except linalg.LinAlgError as error:          # the reordering failed: eigenvalues too close to the axis
+        raise ValueError(f"the Hamiltonian's stable subspace cannot be separated ({error}): no reliable "
+                         "stabilising Riccati solution") from None
     if sdim != n:
         raise ValueError(f"the Hamiltonian has {sdim} stable eigenvalues, not {n}: no stabilising Riccati solution "
-                         "(a mode on the imaginary axis is uncontrollable or unpenalised)")
-    P = np.linalg.solve(U[:n, :n].T, U[n:, :n].T).T
-    K = -(b @ P + N) / R
-    T, Z, _ = stable_schur(A + np.outer(b, K), "the Riccati solution's closed loop")
-    P = observability_gramian(T, Z, Q + np.outer(N, K) + np.outer(K, N) + R * np.outer(K, K))
-    return P, -(b @ P + N) / R
+                         "(a mode on the imaginary axis is uncontrollable or unpenalised, or the weights are so "
+                         "unbalanced that round-off puts it there)")
+    try:
+        P = np.linalg.solve(U[:n, :n].T, U[n:, :n].T).T
+    except np.linalg.LinAlgError:
+        raise ValueError("the Hamiltonian's stable subspace is not a graph: no stabilising Riccati solution") from None
+    Kr = -(b @ P) / R                            # the gain beyond the cross term's: K = Kr − Nᵀ/R
+    change = math.inf
+    for _ in range(8):
+        T, Z, _ = stable_schur(Ar + np.outer(b, Kr), "the Riccati solution's closed loop")
+        P = observability_gramian(T, Z, Qr + R * np.outer(Kr, Kr))
+        new = -(b @ P) / R
+        step = float(np.abs(new - Kr).max())
+        Kr = new
+        # quadratic convergence ends at round-off; a step no smaller than the last one is that floor
+        if step <= 1e-13 * np.abs(Kr).max() or step >= 0.5 * change:
+            break
+        change = step
+    return P, Kr - N / R
 
 
 def evaluate(problem: LQProblem, lam: np.ndarray) -> Evaluation:
@@ -171,9 +204,15 @@ def evaluate(problem: LQProblem, lam: np.ndarray) -> Evaluation:
     C = np.array([s.c for s in cost])
     d = np.array([s.d for s in cost])
     Q = (C.T * weights) @ C
-    N = (C.T * weights) @ d
-    R = float(weights @ (d * d))
-    P, K = lqr_gain(problem.A, problem.b, Q, R, N)
+    wd = weights * d
+    N = C.T @ wd
+    terms = wd * d
+    R = float(terms.sum())
+    # Q − N Nᵀ/R = Cᵀ M C with M = diag(w) − (w∘d)(w∘d)ᵀ/R; M's diagonal w_k (R − w_k d_k²)/R summed without its
+    # own term, so that no entry of M is a difference of nearly equal numbers (lqr_gain, Qr)
+    M = -np.outer(wd, wd) / R
+    M[np.diag_indices_from(M)] = weights * np.array([np.delete(terms, k).sum() for k in range(terms.size)]) / R
+    P, K = lqr_gain(problem.A, problem.b, Q, R, N, C.T @ M @ C)
     A_cl = problem.A + np.outer(problem.b, K)
     T, Z, poles = stable_schur(A_cl)
     X = covariance(T, Z, problem.W * np.outer(problem.g, problem.g))
@@ -187,18 +226,93 @@ def evaluate(problem: LQProblem, lam: np.ndarray) -> Evaluation:
                       J=float(problem.W * problem.g @ P @ problem.g), hessian=-2.0 / R * (S @ X @ S.T), poles=poles)
 
 
+def _solve_one(problem: LQProblem, k: int, target: float, lam0: np.ndarray, bounds: tuple[float, float],
+               tol: float, max_iter: int) -> Evaluation:
+    """One active multiplier λ_k: E[s_k²] falls monotonically as λ_k grows (module docstring), so the root of
+    F(s) = log E[s_k²] − log target in s = log λ_k is bracketed by ``bounds`` whenever the budget lies between the
+    mean squares at the two ends. Newton's step with the exact derivative while it stays inside the current bracket
+    and the residual falls at least by half; otherwise the bracket is widened by a factor e³ towards the side not yet
+    seen, or bisected (a safeguarded Newton, as rtsafe in Press et al., *Numerical Recipes*, §9.4): it cannot stall
+    or leave the range where the Riccati solution is reliable. Converged when |F| < ``tol``, or at the round-off
+    floor: a Newton step that does not halve a residual already below 1e−8."""
+    lo, hi = (math.log(b) for b in bounds)
+    log_target = math.log(target)
+    lam = np.array(lam0, dtype=float)
+
+    def at(s: float) -> tuple[Evaluation, float]:
+        trial = lam.copy()
+        trial[k] = math.exp(s)
+        ev = evaluate(problem, trial)
+        if not ev.mean_square[1 + k] > 0.0:
+            raise ValueError(f"the mean square of {problem.constraints[k].name} is {ev.mean_square[1 + k]:.3g} at "
+                             f"multiplier {trial[k]:.3g}: lost to round-off")
+        return ev, math.log(ev.mean_square[1 + k]) - log_target
+
+    s = min(max(math.log(lam[k]) if lam[k] > 0.0 else 0.5 * (lo + hi), lo), hi)
+    ev, F = at(s)
+    a, b = lo, hi                       # F(a) >= 0 >= F(b) where evaluated
+    known = [False, False]
+    bisect = False
+    for _ in range(max_iter):
+        if abs(F) < tol:
+            return ev
+        if F > 0.0:
+            a, known[0] = s, True
+        else:
+            b, known[1] = s, True
+        if (F > 0.0 and s >= hi) or (F < 0.0 and s <= lo):
+            raise ValueError(f"the budget of {problem.constraints[k].name} lies outside what multipliers "
+                             f"{bounds[0]:.3g} to {bounds[1]:.3g} give (log residual {F:.3g} at the end of that "
+                             "range)")
+        if b - a < 1e-13 * max(1.0, abs(s)):
+            if abs(F) < 1e-8:           # the round-off floor (solve_multipliers)
+                return ev
+            raise ValueError(f"the multiplier bracket of {problem.constraints[k].name} closed on a jump of the "
+                             f"budget residual (log residual {F:.3g})")
+        # d log E[s_k²] / d log λ_k = λ_k H_kk / E[s_k²] (< 0)
+        slope = math.exp(s) * ev.hessian[k, k] / ev.mean_square[1 + k]
+        newton = s - F / slope if slope < 0.0 else math.nan
+        use_newton = not bisect and a < newton < b
+        if use_newton:
+            s_new = newton
+        elif not known[1]:              # no end with F < 0 yet: expand the bracket by up to a factor e³
+            s_new = min(s + 3.0, hi)
+        elif not known[0]:
+            s_new = max(s - 3.0, lo)
+        else:
+            s_new = 0.5 * (a + b)
+        try:
+            ev_new, F_new = at(s_new)
+        except ValueError:              # a trial the Riccati solver refuses: bisect towards the known point
+            s_new = 0.5 * (s + s_new)
+            ev_new, F_new = at(s_new)
+        halved = abs(F_new) <= 0.5 * abs(F)
+        if use_newton and not halved and min(abs(F), abs(F_new)) < 1e-8:
+            return ev if abs(F) <= abs(F_new) else ev_new      # the round-off floor (solve_multipliers)
+        bisect = use_newton and not halved       # Newton that does not halve the residual yields to bisection
+        s, ev, F = s_new, ev_new, F_new
+    raise ValueError(f"the multiplier iteration did not converge in {max_iter} steps (log residual {F:.3g})")
+
+
 def solve_multipliers(problem: LQProblem, targets: dict[int, float], lam0: np.ndarray, tol: float = 1e-11,
-                      max_iter: int = 60) -> Evaluation:
+                      max_iter: int = 60, bounds: tuple[float, float] | None = None) -> Evaluation:
     """Multipliers for which the constraints ``targets`` (index → mean-square budget, > 0) hold with equality, the
-    other multipliers fixed at their ``lam0`` values: Newton's method on ``log E[s_k²] − log budget_k`` in the
-    logarithms of the active multipliers with the exact Jacobian (the Hessian of the concave minimum J), steps
-    limited to a factor e³ and halved (up to 12 times) until the residual falls.
+    other multipliers fixed at their ``lam0`` values.
+
+    With one target and ``bounds`` (the multiplier's range, both > 0): a safeguarded Newton iteration in the
+    logarithm of the multiplier inside that range (:func:`_solve_one`); ``ValueError`` if the budget lies outside
+    what the range gives. Otherwise Newton's method on ``log E[s_k²] − log budget_k`` in the logarithms of the
+    active multipliers with the exact Jacobian (the Hessian of the concave minimum J), steps limited to a factor
+    e³ and halved (up to 12 times) until the residual falls.
 
     Converged when every |log ratio| < ``tol`` (the budgets then hold to ``tol``/2 in r.m.s.), or when no step
     reduces a residual already below 1e−8: the round-off floor of the mean squares of the 13-state weighted
     problem, still far inside the 1e−6 the budgets are promised to. Raises :class:`InactiveConstraint` if a
     multiplier's share λ_k E[s_k²] of the cost falls below 1e−13 of E[s₀²] (the budget is looser than the optimum
     without it), ``ValueError`` if Newton stalls or does not converge in ``max_iter`` steps."""
+    if bounds is not None and len(targets) == 1:
+        ((k, target),) = targets.items()
+        return _solve_one(problem, k, target, lam0, bounds, tol, max_iter)
     active = np.array(sorted(targets), dtype=int)
     log_target = np.log([targets[k] for k in active])
     lam = np.array(lam0, dtype=float)

@@ -55,11 +55,11 @@ from .comfort import _name as _weighting_name
 from .comfort import weighted_system, weighting_filter
 from .control import Controller, close_loop
 from .interconnect import series
-from .lq import Evaluation, InactiveConstraint, LQProblem, Signal, solve_multipliers
+from .lq import Evaluation, LQProblem, Signal, covariance, evaluate, solve_multipliers, stable_schur
 from .model import LinearModel, quarter_car
 from .params import VehicleParams
 from .ride import gradient_peak
-from .stationary import track_relative
+from .stationary import NotStableError, track_relative
 from .threads import single_threaded
 from .track import RandomTrack
 from .units import RmsDisplay
@@ -73,6 +73,35 @@ __all__ = ["STATE_SIGNALS", "StateFeedback", "Bound", "h2_bound", "least_deflect
 #: :class:`StateFeedback`.
 STATE_SIGNALS = ("z_vt", "zd_v", "z_mpt", "defl_p", "zd_b")
 _INTEGRAL = "defl_int"
+
+#: The multipliers q [s⁻⁴] on E[defl²] over which the bound is computed. Its slow closed-loop poles sit near
+#: q^{1/4} (1 ± j)/√2 rad/s and its fastest near a few q^{1/4}: the range spans follow frequencies q^{1/4} of 1e−3 to
+#: 1e2 rad/s. Inside it the double-precision solve agrees with a 40-digit Newton–Kleinman reference to 5e−9 relative
+#: in the mean squares (worst at the loose end), and the round-off scatter of the r.m.s. (the same q perturbed by
+#: 1e−13) stays below 2e−9 (MK III and a 300 kg road quarter car, both checked; the tests repeat the reference at both
+#: ends for MK III). Beyond the ends it degrades: tighter, the deflection's variance becomes a difference of nearly
+#: equal covariances (scatter 3e−8 at q = 1e10, 1e−6 at 1e12) and the Schur solution stops stabilising near 1e14;
+#: looser, the Hamiltonian's slow eigenvalues ±q^{1/4}(1 ± j)/√2 merge at the origin and its stable subspace is lost
+#: near 1e−15.
+_Q_RANGE = (1e-12, 1e8)
+#: The multiplier r' [s⁴] on E[(f/m_b)²], the force per unit body mass, in the least-deflection problem: the same
+#: span of bandwidths, (r')^{−1/4} from 1e2 down to 1e−3 rad/s; its tight end gives the deflection of the bound's
+#: tight end (1.92e−5 m for MK III) and its loose end a force of 1e−10 N, where the least deflection is the
+#: passive vehicle's to 1e−13.
+_R_RANGE = (1e-8, 1e12)
+#: Standard deviations of the deflection quoted as its excursion when a budget is refused as too loose (beyond 1 m,
+#: more than any secondary suspension travels).
+_SIGMAS = 3.0
+#: The multipliers q_int [s⁻⁶] on E[(∫defl)²] over which the bound is computed: from 1e−6, where the integral's
+#: slowest closed-loop pole is near 1.5e−4 rad/s (it falls as q_int^{1/2}) and the round-off scatter of the integral's
+#: r.m.s. is 1e−9 (1e−7 at 1e−8, 1e−5 at 1e−10; below 1e−11 the weight is lost in round-off altogether), to 1e12,
+#: where the scatter is 3e−10 (at 1e14 the Schur solution stops stabilising). MK III, deflection budget 8 mm.
+_QI_RANGE = (1e-6, 1e12)
+_QI_SCAN = tuple(10.0 ** e for e in range(-6, 13, 2))
+#: The reliable range of each multiplier that has one independent of the vehicle's mass.
+_RELIABLE = {"defl": _Q_RANGE, _INTEGRAL: _QI_RANGE}
+#: Parameter names of the budgets, for messages.
+_PARAMETERS = {"defl": "defl_rms", "force": "force_rms", _INTEGRAL: "defl_integral_rms"}
 
 
 def _midpoint(params: VehicleParams) -> tuple[float, float]:
@@ -110,7 +139,8 @@ class StateFeedback:
         if self.weighting is not None:
             object.__setattr__(self, "weighting", _weighting_name(self.weighting))
         if not isinstance(self.integral, bool):
-            raise TypeError(f"integral = {self.integral!r:.40} is not a bool")
+            raise TypeError(f"integral = {self.integral!r:.40} is not a bool; valid: True (K ends with the gain on the "
+                            "deflection integral) or False")
         K = _checks.array("K", self.K, unit="(SI gains: N/m, N*s/m, ...)")
         if K.size != len(self.signals):
             raise ValueError(f"K has {K.size} entries; valid: {len(self.signals)}, one per signal {self.signals}")
@@ -176,8 +206,10 @@ class Bound(RmsDisplay):
     body acceleration; ``defl`` [m], ``force`` [N], ``defl_integral`` [m·s] (0.0 without an integral budget).
     Multipliers ``q`` [s⁻⁴] on E[defl²], ``r`` [(m/s²)²/N²] on E[f²], ``q_int`` [s⁻⁶] on E[(∫defl)²]; ``active``
     names the budgets that bind (held with equality to 1e−11 in mean square, 1e−8 at the round-off floor of the
-    weighted problem). ``controller`` is the optimal law (:class:`StateFeedback`), ``poles`` the closed-loop
-    eigenvalues [1/s]."""
+    weighted problem); a budget not in ``active`` does not bind — the design is the optimum without it, its
+    multiplier is 0 and its r.m.s. is at or below the budget (a force budget larger than the unconstrained design's
+    force, a deflection budget looser than what the force budget allows). ``controller`` is the optimal law
+    (:class:`StateFeedback`), ``poles`` the closed-loop eigenvalues [1/s]."""
 
     acc: float
     acc_unweighted: float
@@ -256,64 +288,275 @@ def h2_problem(params: VehicleParams, track: RandomTrack, weighting: str | None,
 def _start(problem: LQProblem, budgets: dict[str, float]) -> np.ndarray:
     """Starting multipliers from the double-integrator picture (module docstring): a body that follows a random-walk
     track through ω²/(s² + √2 ω s + ω²), ω = q^{1/4}, has E[defl²] ≈ (3√2/4) W q^{−1/4} and E[z̈²] ≈ (√2/4) W q^{3/4};
-    the other multipliers make their term comparable to that."""
+    the other multipliers make their term comparable to that. q is kept inside :data:`_Q_RANGE` (the picture
+    overestimates q by orders of magnitude for tight budgets, where the bogie's motion dominates the deflection)."""
     W = problem.W
-    q = (0.75 * math.sqrt(2.0) * W / budgets["defl"]) ** 4
+    q = min(max((0.75 * math.sqrt(2.0) * W / budgets["defl"]) ** 4, _Q_RANGE[0]), _Q_RANGE[1])
     acc2 = 0.25 * math.sqrt(2.0) * W * q ** 0.75
     start = {"defl": q, "force": acc2 / budgets.get("force", 1.0),
              _INTEGRAL: q * budgets["defl"] / budgets.get(_INTEGRAL, 1.0)}
     return np.array([start[s.name] for s in problem.constraints])
 
 
-def _least_deflection(problem: LQProblem, force_ms: float) -> float:
-    """The least r.m.s. deflection [m] any state feedback gets with E[f²] <= ``force_ms`` (the plant's own states:
-    the first five): the LQ problem with the deflection as objective and the force as its one, binding,
-    constraint."""
+def _reliable(problem: LQProblem, k: int, lam: float) -> bool:
+    """Whether the solution at multiplier ``lam`` on constraint ``k`` (the others 0) is reliable: it exists, its mean
+    squares are positive, and the central difference of log E[s_k²] over log λ ± 1e−3 matches the exact slope
+    λ H_kk / E[s_k²] to 1e−4 of it — round-off scatter of the mean square above about 5e−8 breaks that (for MK III
+    the mismatch is 5e−8 of the slope at the loose end of :data:`_Q_RANGE`, 2e−6 at its tight end, 4e−5 at q = 1e10
+    and 7e−4 at 1e12)."""
+    h = 1e-3
+    weights = np.zeros(len(problem.constraints))
+    evs = []
+    for factor in (math.exp(-h), 1.0, math.exp(h)):
+        weights[k] = lam * factor
+        try:
+            evs.append(evaluate(problem, weights))
+        except ValueError:
+            return False
+    if not all(e.mean_square[0] > 0.0 and e.mean_square[1 + k] > 0.0 for e in evs):
+        return False
+    slope = lam * evs[1].hessian[k, k] / evs[1].mean_square[1 + k]
+    difference = (math.log(evs[2].mean_square[1 + k]) - math.log(evs[0].mean_square[1 + k])) / (2.0 * h)
+    return abs(difference - slope) <= 1e-4 * abs(slope)
+
+
+@functools.lru_cache(maxsize=256)
+def _reliable_range(problem: LQProblem, k: int, bounds: tuple[float, float]) -> tuple[float, float] | None:
+    """``bounds`` for the multiplier of constraint ``k``, each end moved inwards by decades until the solution there
+    is reliable (:func:`_reliable`); None if no decade is. For MK III on the default track (and the vehicles the
+    ranges were derived for) the bounds themselves."""
+    low, high = bounds
+    while low <= high and not _reliable(problem, k, low):
+        low *= 10.0
+    while high >= low and not _reliable(problem, k, high):
+        high /= 10.0
+    return (low, high) if low < high else None
+
+
+def _bounds(problem: LQProblem, name: str, q_range: tuple[float, float]) -> tuple[float, float]:
+    """The range searched for the multiplier of budget ``name`` when it binds alone: ``q_range`` for the deflection
+    (the reliable part of :data:`_Q_RANGE`, :func:`_deflection_range`); for the force, r·m_b² over the span of
+    :data:`_R_RANGE` (the force per unit body mass weighs against the acceleration); :data:`_QI_RANGE` for the
+    integral."""
+    if name == "defl":
+        return q_range
+    if name == "force":
+        m_b = 1.0 / problem.reported[0].d          # z̈_v = … + f/m_b
+        return _R_RANGE[0] / m_b ** 2, _R_RANGE[1] / m_b ** 2
+    return _QI_RANGE
+
+
+def _no_reliable_range(params: VehicleParams, what: str, bounds: tuple[float, float], unit: str) -> ValueError:
+    return ValueError(f"params = {params!r:.200}: no multiplier {what} of {bounds[0]:g} to {bounds[1]:g} {unit} gives a "
+                      "reliable Riccati solution for this vehicle on this track (round-off dominates its mean "
+                      "squares); valid: a vehicle whose masses, stiffnesses and dampings are of comparable scales, "
+                      "e.g. railsusp_nb.MK3")
+
+
+@functools.lru_cache(maxsize=64)
+def _deflection_range(params: VehicleParams, track: RandomTrack) -> tuple[float, float, float, float]:
+    """The r.m.s. deflections [m] of the unweighted bound at the ends of the reliable part of :data:`_Q_RANGE`
+    (the tightest and the loosest deflection budget it is computed for), then those ends q [s⁻⁴]."""
+    problem = h2_problem(params, track, None, False, False)
+    ends = _reliable_range(problem, 0, _Q_RANGE)
+    if ends is None:
+        raise _no_reliable_range(params, "q", _Q_RANGE, "1/s^4")
+    tight, loose = (math.sqrt(float(evaluate(problem, np.array([q])).mean_square[1])) for q in ends[::-1])
+    return tight, loose, ends[0], ends[1]
+
+
+def _check_deflection(params: VehicleParams, track: RandomTrack, defl_rms: float, slack: bool = False) -> None:
+    """``ValueError`` naming ``defl_rms`` unless it lies in the bound's range (:func:`_deflection_range`); with
+    ``slack`` (other budgets given, which may bind instead) a budget looser than the range passes, and
+    :func:`_bound` refuses it if it binds after all."""
+    __tracebackhide__ = True
+    tight, loose, q_low, q_high = _deflection_range(params, track)
+    if not tight <= defl_rms <= loose and not (slack and defl_rms > loose):
+        if defl_rms > loose:
+            why = (f" A looser budget means excursions beyond {_SIGMAS * loose:.3g} m at {_SIGMAS:g} standard "
+                   "deviations" + (", more than any secondary suspension travels" if _SIGMAS * loose >= 1.0 else ""))
+            if tight <= 1e-3 * defl_rms <= loose:
+                why += f"; {1e-3 * defl_rms!r} m is in range: a length in millimetres typed as metres?"
+        else:
+            why = (f" A tighter budget needs a closed loop faster than q^(1/4) = {q_high ** 0.25:.3g} rad/s, beyond the "
+                   "range")
+        raise ValueError(
+            f"defl_rms = {defl_rms!r} m is out of range; valid range: {tight:.3g} to {loose:.3g} m ({1e3 * tight:.3g} "
+            f"to {1e3 * loose:.3g} mm) for these params on this track: the bound's deflections at q = {q_high:g} and "
+            f"{q_low:g} 1/s^4, the multipliers over which its Riccati solution is reliable (follow frequencies "
+            f"q^(1/4) of {q_high ** 0.25:.3g} down to {q_low ** 0.25:.3g} rad/s).{why}")
+
+
+def _least_problem(problem: LQProblem) -> LQProblem:
+    """The least-deflection problem of the plant of ``problem`` (its own five states): objective the deflection, one
+    constraint, the force per unit body mass f/m_b [m/s²], whose multiplier r' [s⁴] has the range
+    :data:`_R_RANGE`."""
     defl = next(s for s in problem.constraints if s.name == "defl")
     n = len(STATE_SIGNALS)
-    own = LQProblem(A=problem.A[:n, :n], b=problem.b[:n], g=problem.g[:n], W=problem.W,
-                    objective=Signal("defl", defl.c[:n]), constraints=(Signal("force", np.zeros(n), 1.0),),
-                    states=problem.states[:n])
-    # start where the force term is of the size of the deflection's (1 cm r.m.s.); Newton works in log r
-    return math.sqrt(float(solve_multipliers(own, {0: force_ms}, np.array([1e-4 / force_ms])).mean_square[0]))
+    return LQProblem(A=problem.A[:n, :n], b=problem.b[:n], g=problem.g[:n], W=problem.W,
+                     objective=Signal("defl", defl.c[:n]),
+                     constraints=(Signal("force", np.zeros(n), problem.reported[0].d),), states=problem.states[:n])
 
 
-def _solve(problem: LQProblem, budgets: dict[str, float], start: np.ndarray | None) -> tuple[Evaluation, tuple]:
+@functools.lru_cache(maxsize=64)
+def _least_ends(problem: LQProblem, params: VehicleParams) -> tuple[LQProblem, tuple[float, float], float, float,
+                                                                    float, float]:
+    """The least-deflection problem, the reliable part of :data:`_R_RANGE` and, at its ends, the r.m.s. force [N] —
+    the largest and the smallest force budget it resolves — with the least deflection at the largest [m]; then the
+    deflection [m] with no force at all (the passive vehicle)."""
+    own = _least_problem(problem)
+    ends = _reliable_range(own, 0, _R_RANGE)
+    if ends is None:
+        raise _no_reliable_range(params, "r' (on the force per unit body mass)", _R_RANGE, "s^4")
+    m_b = 1.0 / problem.reported[0].d
+    tight, loose = (evaluate(own, np.array([r])) for r in ends)
+    f_max, d_min = m_b * math.sqrt(float(tight.mean_square[1])), math.sqrt(float(tight.mean_square[0]))
+    f_min = m_b * math.sqrt(float(loose.mean_square[1]))
+    T, Z, _ = stable_schur(own.A, "the passive vehicle")
+    c = own.objective.c
+    passive = math.sqrt(float(c @ covariance(T, Z, own.W * np.outer(own.g, own.g)) @ c))
+    return own, ends, f_max, d_min, f_min, passive
+
+
+def _least_deflection(problem: LQProblem, params: VehicleParams, force_rms: float) -> float:
+    """The least r.m.s. deflection [m] any state feedback gets with r.m.s. force <= ``force_rms`` [N] (the plant's
+    own states: the first five): the LQ problem with the deflection as objective and the force, which always binds,
+    as its one constraint. A force budget below the smallest the multiplier range resolves gives the passive
+    deflection (the least deflection is then below it by less than 1e−12 relative: 2 r' E[(f/m_b)²]/E[defl²]);
+    one above the largest raises ``ValueError`` naming ``force_rms``."""
+    __tracebackhide__ = True
+    own, ends, f_max, d_min, f_min, passive = _least_ends(problem, params)
+    if force_rms > f_max:
+        raise ValueError(
+            f"force_rms = {force_rms!r} N is out of range for the least deflection; valid range: 0 < force_rms <= "
+            f"{f_max:.4g} N ({1e-3 * f_max:.3g} kN) for these params on this track. With that force the least r.m.s. "
+            f"deflection is already {d_min:.3g} m ({1e3 * d_min:.3g} mm); more force buys less only through a closed "
+            f"loop faster than {ends[0] ** -0.25:.3g} rad/s, beyond the range where the Riccati solution is reliable")
+    if force_rms <= f_min:
+        return passive
+    m_b = 1.0 / problem.reported[0].d
+    ev = solve_multipliers(own, {0: (force_rms / m_b) ** 2}, np.array([1.0]), bounds=ends)
+    return math.sqrt(float(ev.mean_square[0]))
+
+
+def _solve(problem: LQProblem, params: VehicleParams, q_range: tuple[float, float], budgets: dict[str, float],
+           start: np.ndarray | None, ignore: tuple[str, ...] = ()) -> tuple[Evaluation, tuple]:
     """The optimum meeting ``budgets`` (name → mean square): the candidate active sets in turn, smallest first, each
-    accepted if its Newton iteration converges with positive multipliers and the other budgets hold (the Lagrangian
-    sufficiency argument of the module docstring)."""
+    accepted if its multipliers converge (positive, inside the reliable ranges when one budget binds alone) and the
+    other budgets hold (the Lagrangian sufficiency argument of the module docstring). Budgets named in ``ignore``
+    are left out: never active, not checked."""
+    __tracebackhide__ = True
     names = [s.name for s in problem.constraints]
     lam0 = _start(problem, budgets) if start is None else np.array(start, dtype=float)
     # budgets that always bind: the integral's (without its multiplier ξ is an unpenalised integrator) and, for a
     # weighted objective, the force's (with r = 0 the problem is singular)
     must = {_INTEGRAL} | ({"force"} if problem.objective.d == 0.0 else set())
     candidates = [c for size in range(1, len(names) + 1) for c in itertools.combinations(names, size)
-                  if must & set(names) <= set(c)]
-    last_error: Exception | None = None
+                  if must & set(names) <= set(c) and not set(ignore) & set(c)]
     for active in candidates:
         lam = np.where([n in active for n in names], lam0, 0.0)
         lam = np.where((lam <= 0.0) & [n in active for n in names], _start(problem, budgets), lam)
+        bounds = _bounds(problem, active[0], q_range) if len(active) == 1 else None
         try:
-            ev = solve_multipliers(problem, {names.index(n): budgets[n] for n in active}, lam)
-        except (InactiveConstraint, ValueError) as error:
-            last_error = error
+            ev = solve_multipliers(problem, {names.index(n): budgets[n] for n in active}, lam, bounds=bounds)
+        except ValueError:                      # also InactiveConstraint: this active set is not the optimum's
             continue
-        if all(ev.mean_square[1 + i] <= budgets[n] * (1.0 + 1e-9) for i, n in enumerate(names) if n not in active):
+        if not all(low <= ev.lam[names.index(n)] <= high for n, (low, high) in _RELIABLE.items() if n in active):
+            continue                            # converged where the Riccati solution is not reliable
+        if all(ev.mean_square[1 + i] <= budgets[n] * (1.0 + 1e-9) for i, n in enumerate(names)
+               if n not in active and n not in ignore):
             return ev, tuple(active)
     if "force" in names:
-        least = _least_deflection(problem, budgets["force"])
-        if least * least > budgets["defl"]:
+        force = math.sqrt(budgets["force"])
+        try:
+            least = _least_deflection(problem, params, force)
+        except ValueError:
+            least = None
+        if least is not None and least * least >= budgets["defl"] * (1.0 - 1e-9):
             raise ValueError(f"defl_rms = {math.sqrt(budgets['defl'])!r} m is infeasible with force_rms = "
-                             f"{math.sqrt(budgets['force'])!r} N: no controller that knows the state gets the r.m.s. "
-                             f"deflection below {least:.6g} m with that force; valid: defl_rms > {least:.6g} m or a "
-                             "larger force budget")
-    raise ValueError(f"no design meets the budgets (mean squares {budgets}; last attempt: {last_error})")
+                             f"{force!r} N: no controller that knows the state gets the r.m.s. deflection below "
+                             f"{least:.6g} m with that force; valid range: defl_rms > {least:.6g} m "
+                             f"({1e3 * least:.4g} mm), or a larger force budget")
+    given = ", ".join(f"{_PARAMETERS[n]} = {math.sqrt(v)!r}" for n, v in budgets.items())
+    if set(names) == {"defl", _INTEGRAL}:
+        found, reach = _integral_search(problem, q_range, budgets["defl"], budgets[_INTEGRAL])
+        if found is not None:
+            return found
+        if reach is not None:
+            raise ValueError(f"defl_integral_rms = {math.sqrt(budgets[_INTEGRAL])!r} m*s is out of reach with "
+                             f"defl_rms = {math.sqrt(budgets['defl'])!r} m; valid range: {reach[0]:.4g} to "
+                             f"{reach[1]:.4g} m*s, the integral r.m.s. of the designs that meet defl_rms with "
+                             f"multipliers q_int of {_QI_RANGE[0]:g} to {_QI_RANGE[1]:g} 1/s^6, over which the "
+                             "Riccati solution is reliable")
+    raise ValueError(f"no design meets the budgets {given} together; valid: budgets that some controller meets "
+                     "together, e.g. a larger force_rms or defl_integral_rms")
+
+
+def _integral_design(problem: LQProblem, q_range: tuple[float, float], defl_ms: float, q_int: float
+                     ) -> tuple[Evaluation, tuple]:
+    """The design with multiplier ``q_int`` on the deflection integral that holds E[defl²] <= ``defl_ms``: q = 0 if
+    that already holds it (the deflection budget slack), else q by the bounded one-multiplier solve."""
+    try:
+        slack = evaluate(problem, np.array([0.0, q_int]))
+    except ValueError:          # q = 0 leaves the deflection unpenalised: no design without its multiplier
+        slack = None
+    if slack is not None and slack.mean_square[1] <= defl_ms:
+        return slack, (_INTEGRAL,)
+    return solve_multipliers(problem, {0: defl_ms}, np.array([1.0, q_int]), bounds=q_range), ("defl", _INTEGRAL)
+
+
+def _integral_search(problem: LQProblem, q_range: tuple[float, float], defl_ms: float, integral_ms: float
+                     ) -> tuple[tuple[Evaluation, tuple] | None, tuple[float, float] | None]:
+    """The deflection and integral budgets together when Newton on both multipliers fails: the designs of
+    :func:`_integral_design` over :data:`_QI_SCAN`, then Brent's method on log q_int between the two scanned
+    multipliers whose integral r.m.s. straddle the budget (it falls as q_int grows). Returns the design and its
+    active budgets, or None and the range of integral r.m.s. [m·s] the scan reached (None if none solved)."""
+    scanned = []
+    for q_int in _QI_SCAN:
+        try:
+            ev, _ = _integral_design(problem, q_range, defl_ms, q_int)
+        except ValueError:
+            continue
+        scanned.append((math.log(q_int), math.log(float(ev.mean_square[2]) / integral_ms)))
+    if not scanned:
+        return None, None
+    reach = tuple(math.sqrt(integral_ms * math.exp(f)) for f in (min(f for _, f in scanned),
+                                                                  max(f for _, f in scanned)))
+    for (a, fa), (b, fb) in zip(scanned[:-1], scanned[1:]):
+        if fa >= 0.0 >= fb:
+            def excess(x: float) -> float:
+                design = _integral_design(problem, q_range, defl_ms, math.exp(x))[0]
+                return math.log(float(design.mean_square[2]) / integral_ms)
+            try:
+                root = optimize.brentq(excess, a, b, xtol=1e-13, rtol=1e-13)
+                return _integral_design(problem, q_range, defl_ms, math.exp(root)), reach
+            except ValueError:
+                break
+    return None, reach
 
 
 def _bound(params: VehicleParams, track: RandomTrack, budgets_rms: dict[str, float], weighting: str | None,
            start: np.ndarray | None = None) -> Bound:
+    __tracebackhide__ = True
     problem = h2_problem(params, track, weighting, _INTEGRAL in budgets_rms, "force" in budgets_rms)
-    ev, active = _solve(problem, {name: value * value for name, value in budgets_rms.items()}, start)
+    budgets = {name: value * value for name, value in budgets_rms.items()}
+    _, loose, *q_range = _deflection_range(params, track)
+    if budgets_rms["defl"] > loose:
+        # a deflection budget beyond the range is accepted beside other budgets only if they bind instead
+        try:
+            ev, active = _solve(problem, params, tuple(q_range), budgets, start, ignore=("defl",))
+        except ValueError:
+            ev = None
+        if ev is None or ev.mean_square[1] > budgets["defl"]:
+            _check_deflection(params, track, budgets_rms["defl"])
+    else:
+        ev, active = _solve(problem, params, tuple(q_range), budgets, start)
+    achieved = dict(zip((s.name for s in problem.constraints), ev.mean_square[1:1 + len(budgets)].tolist()))
+    for name, value in budgets.items():
+        # the solver's promise, checked on what it returns: 1e−8 in mean square at its round-off floor
+        excess = achieved[name] / value - 1.0
+        if excess > 1e-8 or (name in active and excess < -1e-8):
+            raise ValueError(f"the design misses the {name} budget by {excess:.3g} relative in mean square")
     rms = dict(zip((s.name for s in problem.signals), np.sqrt(ev.mean_square).tolist()))
     lam = dict(zip((s.name for s in problem.constraints), ev.lam.tolist()))
     force = rms["force"] if "force" in rms else math.sqrt(float(ev.K @ ev.X @ ev.K))
@@ -323,8 +566,10 @@ def _bound(params: VehicleParams, track: RandomTrack, budgets_rms: dict[str, flo
                  q_int=lam.get(_INTEGRAL, 0.0), active=active, controller=controller, poles=ev.poles)
 
 
-def _budgets(defl_rms: object, force_rms: object, weighting: str | None, integral_rms: object = None
-             ) -> dict[str, float]:
+def _budgets(params: VehicleParams, track: RandomTrack, defl_rms: object, force_rms: object, weighting: str | None,
+             integral_rms: object = None, integral: bool = False) -> dict[str, float]:
+    """The budgets by name, checked (``integral``: an integral budget will be added, as by
+    :func:`gradient_bound`)."""
     __tracebackhide__ = True
     budgets = {"defl": _checks.positive("defl_rms", defl_rms, "m")}
     for key, name, value, unit in (("force", "force_rms", force_rms, "N"),
@@ -337,6 +582,7 @@ def _budgets(defl_rms: object, force_rms: object, weighting: str | None, integra
                          "on the force directly (the filter is strictly proper), so without a force budget the "
                          "problem is singular and its infimum needs unbounded force; valid: a force budget finite "
                          "and > 0 N")
+    _check_deflection(params, track, budgets["defl"], slack=integral or len(budgets) > 1)
     return budgets
 
 
@@ -348,9 +594,21 @@ def h2_bound(params: VehicleParams, track: RandomTrack, defl_rms: float, force_r
     <= ``force_rms`` [N] if given, and r.m.s. deflection integral <= ``defl_integral_rms`` [m·s] if given.
     ``weighting`` (None, "Wb", …) optimises the frequency-weighted acceleration instead; it needs ``force_rms``.
 
+    ``defl_rms`` must lie between the bound's deflections at q = 1e8 and 1e−12 s⁻⁴ (:data:`_Q_RANGE`, where the
+    Riccati solution is reliable; for a vehicle where an end is not, that end moves inwards by decades until it is,
+    :func:`_reliable_range`; for MK III on the default track 19 µm to 0.40 m, a loose end far beyond any
+    secondary suspension's travel, so a larger value is refused as a unit slip — unless another budget binds
+    instead), and, with a force budget, above the least deflection that force allows (:func:`least_deflection`);
+    ``defl_integral_rms`` within the integral r.m.s. of the designs with q_int from 1e−6 to 1e12 s⁻⁶
+    (:data:`_QI_RANGE`; a refusal's message computes that range for the deflection budget given). A budget that
+    cannot bind — a force budget above the unconstrained design's force, a deflection budget looser than the force
+    budget allows — gives the design without it, and the result says so: :attr:`Bound.active` names the budgets
+    that bind.
+
     The multipliers are found by Newton's method on the exact derivatives of the Lagrangian's minimum
-    (:func:`railsusp_nb.core.lq.solve_multipliers`). Raises ``TypeError``/``ValueError`` naming a bad argument,
-    ``ValueError`` if no design meets the budgets.
+    (:func:`railsusp_nb.core.lq.solve_multipliers`; one binding budget: safeguarded by bisection inside its
+    multiplier's reliable range). Raises ``TypeError``/``ValueError`` naming a bad argument, its value and the valid
+    range, ``ValueError`` if no design meets the budgets together.
 
     >>> import railsusp_nb as rs
     >>> b = rs.h2_bound(rs.MK3, rs.RandomTrack(2.5e-7, 31.0), defl_rms=8.288e-3)
@@ -359,17 +617,39 @@ def h2_bound(params: VehicleParams, track: RandomTrack, defl_rms: float, force_r
     """
     __tracebackhide__ = True
     weighting = _arguments(params, track, weighting)
-    return _bound(params, track, _budgets(defl_rms, force_rms, weighting, defl_integral_rms), weighting)
+    return _bound(params, track, _budgets(params, track, defl_rms, force_rms, weighting, defl_integral_rms), weighting)
 
 
 @single_threaded
 def least_deflection(params: VehicleParams, track: RandomTrack, force_rms: float) -> float:
     """The least r.m.s. secondary deflection [m] any causal controller that knows the state gets on ``track`` with
-    r.m.s. force <= ``force_rms`` [N]: the edge of the deflection budgets feasible with that force."""
+    r.m.s. force <= ``force_rms`` [N]: the edge of the deflection budgets feasible with that force.
+
+    The force always binds (more force always buys less deflection), through the multiplier r' [s⁴] on the force per
+    unit body mass, searched over 1e−8 … 1e12 s⁴ (bandwidths (r')^{−1/4} of 1e2 down to 1e−3 rad/s, the range where
+    the Riccati solution is reliable, as for :func:`h2_bound`). A force budget so small that r' would exceed 1e12
+    (1.1e−10 N for MK III on the default track) gives the passive vehicle's deflection, from which the least
+    deflection differs by less than 1e−12 relative; one so large that r' would fall below 1e−8 (39 kN for MK III
+    on the default track, where the least deflection is 19 µm) raises ``ValueError`` naming ``force_rms``, its
+    value and the valid range."""
     __tracebackhide__ = True
     _arguments(params, track, None)
     force = _checks.positive("force_rms", force_rms, "N")
-    return _least_deflection(h2_problem(params, track, None, False, True), force * force)
+    return _least_deflection(h2_problem(params, track, None, False, True), params, force)
+
+
+def _closed(params: VehicleParams, controller: Controller) -> LinearModel:
+    """``controller`` closed around the quarter car; an unstable loop, or a controller for another plant, reported
+    with the controller's name."""
+    __tracebackhide__ = True
+    try:
+        return close_loop(quarter_car(params), controller)
+    except NotStableError as error:
+        raise NotStableError(f"controller = {controller!r:.80} does not stabilise the quarter car with these params: "
+                             f"{error}; valid: a stabilising controller") from None
+    except ValueError as error:
+        raise ValueError(f"controller = {controller!r:.80} cannot be closed around the quarter car ({error}); valid: "
+                         "a controller for the quarter car, e.g. railsusp_nb.Skyhook(30e3)") from None
 
 
 @single_threaded
@@ -377,12 +657,15 @@ def gradient_settled(params: VehicleParams, controller: Controller | None, track
                      gradient: float = 0.01) -> float:
     """The settled secondary deflection [m] on a constant climb of ``gradient`` at the speed of ``track``: the
     track velocity is the constant γV, so the deflection settles at −c A⁻¹ g γV (track-relative coordinates of the
-    closed loop; 0 for a controller with integral action or a high-passed velocity estimate)."""
+    closed loop; 0 for a controller with integral action or a high-passed velocity estimate). Raises
+    :class:`railsusp_nb.NotStableError` naming ``controller`` if it does not stabilise the loop."""
     __tracebackhide__ = True
     _arguments(params, track, None)
+    if controller is not None:
+        _checks.instance("controller", controller, Controller, "None (passive) or a controller with realisation(), "
+                         "e.g. railsusp_nb.Skyhook(30e3)")
     gradient = _checks.non_zero("gradient", gradient, 0.1)
-    plant = quarter_car(params)
-    rel = track_relative(plant if controller is None else close_loop(plant, controller))
+    rel = track_relative(quarter_car(params) if controller is None else _closed(params, controller))
     return -float(rel.C[rel.outputs.index("defl")] @ np.linalg.solve(rel.A, rel.g)) * gradient * track.speed
 
 
@@ -392,14 +675,19 @@ def gradient_bound(params: VehicleParams, track: RandomTrack, defl_rms: float, p
                    accel_limit: float = 0.2, horizon: float = 30.0) -> Bound:
     """The H2 bound that also respects the gradient: :func:`h2_bound` with a budget on the r.m.s. of the deflection
     integral, chosen (Brent's method on its logarithm) so that the gradient-transition peak deflection
-    (:func:`railsusp_nb.gradient_peak` of its controller, at ``track.speed``) equals ``peak`` [m]; the settled
+    (:func:`railsusp_nb.gradient_peak` of its controller, at ``track.speed``, ``gradient`` with 0 < |gradient| <= 0.1,
+    ``accel_limit`` [m/s²] > 0, simulated for ``horizon`` [s] of 1 … 3600 s) equals ``peak`` [m]; the settled
     deflection is then zero (integral action). The exact bound for the three r.m.s. budgets, hence an upper
     estimate of the bound under a constraint on the peak itself (a mixed H2/peak problem this does not solve).
-    Raises ``ValueError`` if no integral budget in 1e−6 … 1 m·s reaches ``peak``."""
+    Raises ``ValueError`` naming the argument for a bad one, and naming ``peak`` if no integral budget in
+    1e−6 … 1 m·s reaches it."""
     __tracebackhide__ = True
     weighting = _arguments(params, track, weighting)
     target = _checks.positive("peak", peak, "m")
-    budgets = _budgets(defl_rms, force_rms, weighting)
+    gradient = _checks.non_zero("gradient", gradient, 0.1)
+    accel_limit = _checks.positive("accel_limit", accel_limit, "m/s^2")
+    horizon = _checks.within("horizon", horizon, 1.0, 3600.0, "s")
+    budgets = _budgets(params, track, defl_rms, force_rms, weighting, integral=True)
     cache: dict[float, tuple[Bound, float]] = {}
 
     def design(log_s: float) -> tuple[Bound, float]:
@@ -421,7 +709,8 @@ def gradient_bound(params: VehicleParams, track: RandomTrack, defl_rms: float, p
     grid = list(np.linspace(math.log(1e-6), 0.0, 13))
     ok = [feasible(x) for x in grid]
     if not any(ok):
-        raise ValueError("no integral budget in 1e-6 to 1 m*s is feasible with these budgets")
+        raise ValueError(f"no integral budget in 1e-6 to 1 m*s is feasible with defl_rms = {defl_rms!r} m and "
+                         f"force_rms = {force_rms!r} N; valid: a looser deflection or force budget")
     first = ok.index(True)
     if first > 0:               # the feasibility edge (tighter budgets need more force): bisect it in log s
         lo, hi = grid[first - 1], grid[first]
@@ -435,4 +724,5 @@ def gradient_bound(params: VehicleParams, track: RandomTrack, defl_rms: float, p
         if fa <= 0.0 <= fb or fb <= 0.0 <= fa:
             return design(optimize.brentq(excess, a, b, xtol=1e-10, rtol=1e-12))[0]
     raise ValueError(f"peak = {peak!r} m is out of reach: feasible integral budgets up to 1 m*s give gradient peaks "
-                     f"{target * math.exp(min(values)):.4g} to {target * math.exp(max(values)):.4g} m")
+                     f"{target * math.exp(min(values)):.4g} to {target * math.exp(max(values)):.4g} m; valid range: "
+                     "a peak between those")

@@ -26,10 +26,10 @@ from scipy import optimize
 
 from . import _checks
 from .control import Controller
-from .estimation import SensorNoise, lqg_at_deflection, noisy_ride_quality
+from .estimation import _RECOVERY_MAX, SensorNoise, lqg_at_deflection, noisy_ride_quality
 from .interconnect import interconnect, rename
 from .model import LinearModel, quarter_car
-from .params import VehicleParams
+from .params import RANGES, VehicleParams
 from .ride import ride_quality
 from .stationary import NotStableError, stable
 from .threads import single_threaded
@@ -42,20 +42,53 @@ __all__ = ["Margins", "loop_at_actuator", "margins", "ParameterCase", "parameter
 _K_RANGE = (1e-4, 1e4)
 
 
-def loop_at_actuator(model: LinearModel, controller: Controller) -> tuple[np.ndarray, ...]:
-    """``(A, B, C, D)`` of G(s), the transfer from the force acting on ``model`` (``f_act`` [N]) to the force
-    ``controller`` demands [N], with the loop cut at the actuator, in track-relative coordinates; L = −G."""
+_QUARTER_CAR_CONTROLLERS = ("a controller for the quarter car that measures its outputs and drives its one actuator "
+                             "'f_act', e.g. railsusp_nb.Skyhook(30e3), a railsusp_nb.LQG or an h2_bound's controller")
+
+
+def _block(model: LinearModel, controller: Controller) -> LinearModel:
+    """``controller``'s block for the one-actuator plant ``model``, checked: margins and parameter errors are
+    defined for one loop, cut at one actuator force."""
     __tracebackhide__ = True
     _checks.instance("model", model, LinearModel, "a LinearModel, e.g. railsusp_nb.quarter_car(railsusp_nb.MK3)")
-    _checks.instance("controller", controller, Controller, "a controller with realisation()")
-    block = controller.realisation()
-    if "f_act" not in block.outputs:
-        raise ValueError(f"the controller's outputs are {block.outputs}; valid: a block that drives 'f_act'")
+    _checks.instance("controller", controller, Controller, "a controller with realisation(), e.g. "
+                     "railsusp_nb.Skyhook(30e3)")
+    if not model.inputs:
+        raise ValueError(f"model has no inputs (states {model.states[:6]}...): it is already a closed loop, with no "
+                         "actuator force left to cut the loop at; valid: the open-loop plant, e.g. "
+                         "railsusp_nb.quarter_car(railsusp_nb.MK3), with the controller passed separately")
+    if model.inputs != ("f_act",):
+        raise ValueError(f"model has the inputs {model.inputs}; margins are defined for one actuator loop, cut at its "
+                         "force: valid: the quarter car with its one input 'f_act', railsusp_nb.quarter_car(params) "
+                         "(a coach in side view has two actuators, f_act_front and f_act_rear, and no single loop)")
+    for_plant = getattr(controller, "realisation_for", None)
+    try:
+        block = controller.realisation() if for_plant is None else for_plant(model)
+    except ValueError as error:
+        raise ValueError(f"controller = {controller!r:.100} cannot be closed around the quarter car's one actuator "
+                         f"({error}); valid: {_QUARTER_CAR_CONTROLLERS}") from None
+    _checks.instance("controller.realisation()", block, LinearModel, "a LinearModel block")
+    unmeasurable = [name for name in block.inputs if name not in model.outputs]
+    if "f_act" not in block.outputs or unmeasurable:
+        raise ValueError(f"controller = {controller!r:.100} measures {block.inputs} and drives {block.outputs}, but "
+                         f"model has the outputs {model.outputs} and the input 'f_act'; valid: "
+                         f"{_QUARTER_CAR_CONTROLLERS}")
+    return block
+
+
+def loop_at_actuator(model: LinearModel, controller: Controller) -> tuple[np.ndarray, ...]:
+    """``(A, B, C, D)`` of G(s), the transfer from the force acting on ``model`` (``f_act`` [N]) to the force
+    ``controller`` demands [N], with the loop cut at the actuator, in track-relative coordinates; L = −G.
+    ``model`` is the open-loop quarter car (one actuator input ``f_act``), ``controller`` one for it: anything else
+    raises ``ValueError`` naming the argument and what is valid."""
+    __tracebackhide__ = True
+    block = _block(model, controller)
     broken = interconnect(model, rename(block, outputs={"f_act": "f_ctrl"}))
     keep = np.array([s not in broken.tracks.values() for s in broken.states])
     if np.abs(broken.A @ broken.lift).max() > 1e-9 * np.abs(broken.A).max():
-        raise ValueError("lifting the loop with the track is not an equilibrium: the controller feeds back an "
-                         "absolute displacement")
+        raise ValueError(f"controller = {controller!r:.100} feeds back an absolute displacement: lifting the loop "
+                         "with the track is not an equilibrium, so it has no track-relative loop to cut; valid: a "
+                         "controller of relative displacements and velocities")
     y, u = broken.output_index("f_ctrl"), broken.inputs.index("f_act")
     return (broken.A[keep][:, keep], broken.B[keep][:, [u]], broken.C[[y]][:, keep], broken.D[[y]][:, [u]])
 
@@ -99,12 +132,20 @@ def _edge(A, B, C, D, inside: float, outside: float) -> float:
 @single_threaded
 def margins(model: LinearModel, controller: Controller) -> Margins:
     """Gain, phase and delay margins of ``controller`` on ``model`` with the loop cut at the actuator (module
-    docstring). Raises :class:`railsusp_nb.NotStableError` if the nominal closed loop is not asymptotically
-    stable."""
+    docstring). Margins are defined for one actuator loop: ``model`` is the open-loop quarter car
+    (:func:`railsusp_nb.quarter_car`, one input ``f_act``) and ``controller`` one for it; a side view (two
+    actuators), a loop already closed or a coach's controller raise ``ValueError`` naming the argument. Raises
+    :class:`railsusp_nb.NotStableError` naming the controller and the eigenvalue if the nominal closed loop is not
+    asymptotically stable."""
     __tracebackhide__ = True
     A, B, C, D = loop_at_actuator(model, controller)
     if not _stable(A, B, C, D, 1.0):
-        raise NotStableError("the nominal closed loop is not asymptotically stable: no margins")
+        loop = 1.0 - float(D[0, 0])
+        poles = np.linalg.eigvals(A + B @ C / loop) if abs(loop) >= 1e-12 else np.array([math.inf])
+        worst = complex(poles[np.argmax(poles.real)])
+        raise NotStableError(f"controller = {controller!r:.100} does not stabilise model: the nominal closed loop has "
+                             f"the eigenvalue {worst:.6g} (real part not below the package's stability margin), so "
+                             "it has no margins; valid: a stabilising controller")
     grid = np.geomspace(*_K_RANGE, 801)
     ok = np.array([_stable(A, B, C, D, k) for k in grid])
     i1 = int(np.searchsorted(grid, 1.0))
@@ -144,16 +185,34 @@ class ParameterCase(RmsDisplay):
     force: float
 
 
+def _factor_range(params: VehicleParams) -> tuple[float, float]:
+    """The factors on m_b and k_sz that keep both within :data:`railsusp_nb.core.params.RANGES`."""
+    (m_lo, m_hi, _), (k_lo, k_hi, _) = RANGES["m_b"], RANGES["k_sz"]
+    return max(m_lo / params.m_b, k_lo / params.k_sz), min(m_hi / params.m_b, k_hi / params.k_sz)
+
+
 @single_threaded
 def parameter_errors(params: VehicleParams, controller: Controller, track: RandomTrack,
                      factors: object = (0.8, 1.0, 1.2), noise: SensorNoise | None = None) -> list[ParameterCase]:
     """``controller`` (designed for ``params``) on the quarter car with m_b and k_sz each scaled by every one of
-    ``factors`` (> 0), the controller unchanged; with the sensor ``noise`` if given
-    (:func:`railsusp_nb.core.estimation.noisy_ride_quality`)."""
+    ``factors`` (a 1-D array, or a scalar, of factors that keep both parameters within their ranges
+    :data:`railsusp_nb.core.params.RANGES`), the controller unchanged; with the sensor ``noise`` if given
+    (:func:`railsusp_nb.core.estimation.noisy_ride_quality`). ``controller`` must be one for the quarter car
+    (one actuator ``f_act``); ``ValueError`` naming it otherwise."""
     __tracebackhide__ = True
     _checks.instance("params", params, VehicleParams, "a VehicleParams, e.g. railsusp_nb.MK3")
     _checks.instance("track", track, RandomTrack, "a RandomTrack, e.g. railsusp_nb.RandomTrack(2.5e-7, 31.0)")
+    if noise is not None:
+        _checks.instance("noise", noise, SensorNoise, "None or a SensorNoise, e.g. railsusp_nb.SensorNoise()")
+    _block(quarter_car(params), controller)
     f = _checks.array("factors", factors, minimum=0.0, strict=True)
+    low, high = _factor_range(params)
+    if not (low <= f.min() and f.max() <= high):
+        bad = float(f[(f < low) | (f > high)][0])
+        raise ValueError(f"factors holds {bad!r}, out of range; valid range: {low:.3g} to {high:.3g}, the factors "
+                         f"that keep m_b = {params.m_b:g} kg and k_sz = {params.k_sz:g} N/m within their ranges "
+                         f"(m_b {RANGES['m_b'][0]:g} to {RANGES['m_b'][1]:g} kg, k_sz {RANGES['k_sz'][0]:g} to "
+                         f"{RANGES['k_sz'][1]:g} N/m: railsusp_nb.core.params.RANGES)")
     cases = []
     for fm in f:
         for fk in f:
@@ -193,13 +252,19 @@ class RecoveryRow(RmsDisplay):
 @single_threaded
 def recovery_sweep(params: VehicleParams, track: RandomTrack, defl_rms: float, recoveries: object,
                    noise: SensorNoise = SensorNoise()) -> list[RecoveryRow]:
-    """Loop-transfer recovery at the plant input (Doyle & Stein 1979): the LQG at ``defl_rms`` [m] for each
-    fictitious actuator-noise intensity of ``recoveries`` (>= 0, N²·s), its margins and its r.m.s. under ±20 %
-    parameter errors — robustness bought with acceleration."""
+    """Loop-transfer recovery at the plant input (Doyle & Stein 1979): the LQG at ``defl_rms`` [m]
+    (:func:`railsusp_nb.lqg_at_deflection`: its valid range) for each fictitious actuator-noise intensity of
+    ``recoveries`` (a 1-D array or a scalar, 0 … 1e12 N²·s as :class:`railsusp_nb.LQG`'s ``recovery``), its margins
+    and its r.m.s. under ±20 % parameter errors — robustness bought with acceleration."""
     __tracebackhide__ = True
     model = quarter_car(params)
+    _checks.instance("noise", noise, SensorNoise, "a SensorNoise, e.g. railsusp_nb.SensorNoise()")
+    values = _checks.array("recoveries", recoveries, minimum=0.0, unit="N^2*s")
+    if values.max() > _RECOVERY_MAX:
+        raise ValueError(f"recoveries holds {float(values.max())!r}, out of range; valid range: 0 to "
+                         f"{_RECOVERY_MAX:g} N^2*s (railsusp_nb.LQG's recovery)")
     rows = []
-    for recovery in _checks.array("recoveries", recoveries, minimum=0.0):
+    for recovery in values:
         controller = lqg_at_deflection(params, track, defl_rms, noise, float(recovery))
         rq = noisy_ride_quality(params, controller, track, noise)
         cases = parameter_errors(params, controller, track, (0.8, 1.0, 1.2), noise)
