@@ -117,8 +117,14 @@ def test_lqg_budget_out_of_the_noisy_loop_s_reach_names_its_range():
 
 
 def test_least_deflection_of_a_tiny_force_is_the_passive_one():
-    least = rs.least_deflection(rs.MK3, TRACK, 1e-6)          # no InactiveConstraint
-    assert least <= PASSIVE.defl and least == pytest.approx(PASSIVE.defl, rel=1e-9)
+    """A force budget f so small that it cannot bind is no error (no InactiveConstraint): the deflection it buys
+    falls below the passive one by an amount of first order in f, so doubling f doubles it."""
+    one, two = (PASSIVE.defl - rs.least_deflection(rs.MK3, TRACK, f) for f in (1e-5, 2e-5))
+    assert 0.0 < one < 1e-6 * PASSIVE.defl
+    # the difference is about 6e-9 of the deflection and each deflection is good to its solve's round-off, 1e-14
+    # to 1e-13 of it: the ratio to 2e-5 at most (second-order terms, f / 1 kN, are smaller still); 1e-3 is far
+    # above that and far below a wrong slope
+    assert two == pytest.approx(2.0 * one, rel=1e-3)
     assert rs.least_deflection(rs.MK3, TRACK, 1e-12) == pytest.approx(PASSIVE.defl, rel=1e-12)
 
 

@@ -167,10 +167,12 @@ def test_ride_quality_weighted_is_the_covariance_of_the_series_connection():
         assert weighted.acc == pytest.approx(weighted_rms(system, TRACK, "Wb"), rel=1e-12)
         assert weighted.acc < plain.acc                     # W_b <= 1.06 everywhere and ~0.4 at the body mode
         # the filter does not feed back: deflection and force are the unweighted ones. For a Skyhook the unweighted
-        # figure comes from ride_quality's affine fast path and the weighted call solves the closed loop, so they
-        # agree to the fast path's round-off (~1e-12, test_control), no longer bit for bit
-        assert weighted.defl == pytest.approx(plain.defl, rel=1e-12)
-        assert weighted.force == pytest.approx(plain.force, rel=1e-12)
+        # figure comes from ride_quality's affine fast path and the weighted call solves the closed loop: two solves
+        # of one loop, apart by the first-order bound of test_control's fast-path test (½ κ n eps each, κ = 2 ‖PQ‖_*
+        # ‖A‖/σ², plus the extrapolation A0 + c dA): 1.4e-12 and 1.9e-12 without the actuator, 5.8e-12 and 5.6e-12
+        # with the 5 Hz one (κ = 3.0e3, 3.1e3 beside its force state)
+        assert weighted.defl == pytest.approx(plain.defl, rel=6e-12)
+        assert weighted.force == pytest.approx(plain.force, rel=6e-12)
         if controller is None:
             assert weighted.defl == plain.defl and weighted.force == plain.force
 

@@ -137,20 +137,33 @@ DESIGNS = [(c, fc, zeta, fa) for c in (0.0, 1e3, 30e3, 45e3, 120e3) for fc in (N
 @pytest.mark.parametrize("fc, zeta, fa", sorted({d[1:] for d in DESIGNS}, key=str))
 def test_ride_quality_fast_path_equals_close_loop_and_stationary_rms(fc, zeta, fa):
     """ride_quality for a Skyhook without weighting solves A0 + c dA (two loops built once) instead of closing the
-    loop; it must be the same Lyapunov problem: the matrices agree to round-off of the sum, the r.m.s. to ~1e-12
-    (measured worst 3e-12, at 120 kN·s/m, f_c = 0.3 Hz, where the body mode is lightly damped)."""
+    loop; it must be the same Lyapunov problem.
+
+    The matrices: dA = A1 − A0 holds the round-off of the loops at c = 0 and 1 (eps of each entry), which A0 + c dA
+    multiplies by c on the entries the gain touches; each entry of close_loop is a sum of at most n (states) products.
+
+    The r.m.s., to first order (σ² = c P cᵀ, P and Q the controllability and observability Gramians in the balanced
+    coordinates the solver uses): a backward error E of A moves σ² by 2 tr(P Q E), so a solve good to n eps of |A|
+    gives σ to ½ κ n eps, κ = 2 ‖PQ‖_* ‖A‖/σ² ≤ 4.3e4 here (the 100 Hz actuator beside the body mode; the
+    eigenvalue ratio max|λ|/min|Re λ|, ≤ 7.1e3, understates it for these non-normal loops); A0 + c dA's own
+    perturbation adds ≤ 5.1e-11 (at 120 kN·s/m), and evaluating c P cᵀ as pᵀ Y p in the Schur basis (p = cZ,
+    Y = Zᵀ P Z) costs ½ (2n+1) u F, F = |p|ᵀ|Y||p| / pᵀYp ≤ 4.4e3 the cancellation of its terms (u = eps/2).
+    Over these designs the sum of both solves' bounds is at most 7.6e-11."""
     design = ride.skyhook_design(MK3, fc, zeta, fa)
+    eps = np.finfo(float).eps
+    spread = (np.abs(design.A0) + np.abs(design.A0 + design.dA))[design.dA != 0].max(initial=0.0)
     for c in (0.0, 1e3, 30e3, 45e3, 120e3):
         sky = Skyhook(c, fc, zeta, fa)
         closed = close_loop(PLANT, sky)
         rel = track_relative(closed)
         A = design.A0 + c * design.dA
-        np.testing.assert_allclose(A, rel.A, rtol=0, atol=1e-13 * np.abs(rel.A).max())
+        n = A.shape[0]
+        np.testing.assert_allclose(A, rel.A, rtol=0, atol=n * eps * (np.abs(rel.A).max() + c * spread))
         rq = ride_quality(MK3, sky, TRACK)
         exact = stationary_rms(closed, TRACK, ("zdd_v", "defl", "f_act"))
-        assert rq.acc == pytest.approx(exact["zdd_v"], rel=5e-12)
-        assert rq.defl == pytest.approx(exact["defl"], rel=5e-12)
-        assert rq.force == pytest.approx(exact["f_act"], rel=5e-12, abs=1e-300)
+        assert rq.acc == pytest.approx(exact["zdd_v"], rel=8e-11)
+        assert rq.defl == pytest.approx(exact["defl"], rel=8e-11)
+        assert rq.force == pytest.approx(exact["f_act"], rel=8e-11, abs=1e-300)
 
 
 def test_ride_quality_fast_path_refuses_an_unstable_design_like_close_loop():
@@ -161,13 +174,16 @@ def test_ride_quality_fast_path_refuses_an_unstable_design_like_close_loop():
         ride_quality(MK3, sky, TRACK)
 
 
-@pytest.mark.parametrize("c_sky, rtol", [(1e6, 1e-12), (2e6, 1e-12), (1e7, 1e-10), (1e8, 5e-8)])
+@pytest.mark.parametrize("c_sky, rtol", [(1e6, 9e-14), (2e6, 2e-13), (1e7, 4e-10), (1e8, 8e-7)])
 def test_a_high_ideal_gain_closes_the_loop_as_the_fast_path_does(c_sky, rtol):
     """The ideal law at a valid gain of 1 MN·s/m and more: ride_quality's fast path (and sweep) give a number; the
     general path must give the same one. The loop I − S·D = [[1, c], [0, 1]] is solvable for every c (the plant's
     ż_v has no feedthrough from f_act) although its condition number is c². At such gains the Lyapunov problem is
-    stiff (c/m_t = 4e4 1/s beside the 0.1 Hz body): against a 50-digit Kronecker solve (mpmath, measured once) both
-    paths are within 1e-14 at 1e6, 6e-12 at 1e7 and 1.1e-8 at 1e8 — hence the tolerances."""
+    stiff (c/m_t = 4e4 1/s beside the 0.1 Hz body; max|λ|/min|Re λ| = 1.4e2, 2.6e2, 7.4e3, 7.5e5). Both paths
+    solve the same 5-state loop; each σ is good to ½ κ n eps + ½ (2n+1) u F (the bound of the test above): κ =
+    2 ‖PQ‖_* ‖A‖/σ² = 69, 1.3e2, 3.7e2, 1.7e4 and F = |p|ᵀ|Y||p| / pᵀYp = 4, 7.8, 3.2e5, 6.0e8
+    (the body acceleration c P cᵀ in the Schur basis is a small difference of large terms once the skyhook holds
+    the body). Twice that per gain: 8.2e-14, 1.6e-13, 3.9e-10, 7.3e-7 — the tolerances."""
     sky = Skyhook(c_sky, fc=None)
     closed = close_loop(PLANT, sky)
     rq = ride_quality(MK3, sky, TRACK)

@@ -26,7 +26,10 @@ def _system(params, controller=None):
 
 def test_delays_are_the_distances_behind_the_leading_wheelset_over_the_speed():
     tau = wheelset_delays(rs.side_view(rs.MK3_COACH), 31.0)
-    np.testing.assert_allclose(tau, np.array([0.0, 2.6, 16.0, 18.6]) / 31.0, rtol=1e-15)
+    # one closed formula two ways, in IEEE arithmetic alone (no BLAS: the same bits on every CPU): x = l ± a rounds
+    # twice (1.3 and the sum), x_1 − x_2 = 2.6 cancels 9.3 against 6.7 (errors 18.6 u over 2.6: 7.2 u), then the
+    # division and the reference's literal and division: at most 10.2 u = 1.13e-15 (u = 2^-53)
+    np.testing.assert_allclose(tau, np.array([0.0, 2.6, 16.0, 18.6]) / 31.0, rtol=1.2e-15)
     with pytest.raises(ValueError, match="speed"):
         wheelset_delays(rs.side_view(rs.MK3_COACH), 0.0)
     with pytest.raises(ValueError, match="no wheelset positions"):
@@ -179,15 +182,21 @@ def test_with_all_delays_zero_the_mk3_coach_is_the_quarter_car(controller):
     quarter = rs.quarter_car(rs.MK3) if controller is None else rs.close_loop(rs.quarter_car(rs.MK3), controller)
     ref = rs.stationary_rms(quarter, TRACK31, ("zdd_v", "defl", "f_act"))
     got = rs.stationary_rms(level, TRACK31, RIDE + ("f_act_front", "f_act_rear", "thdd_c"))
-    # 1e-9 relative: the issue's bound; measured 1e-13 (1e-11 with the actuator lag)
+    # two Lyapunov solves of different systems (14–20 coach states, 5–8 quarter-car ones), each σ good to
+    # ½ κ n eps + ½ (2n+1) u F (κ = 2 ‖PQ‖_* ‖A‖/σ², the Gramians' condition; F the Schur-basis cancellation of
+    # c P cᵀ; test_control): the sum is at most 2.8e-12 without the actuator and 1.1e-11 with it (κ = 3.4e3 coach,
+    # 4.2e3 quarter car, beside the actuator's force state)
     for name in ("zdd_c", "zdd_front", "zdd_rear"):
-        assert got[name] == pytest.approx(ref["zdd_v"], rel=1e-9, abs=0.0), name
+        assert got[name] == pytest.approx(ref["zdd_v"], rel=1.2e-11, abs=0.0), name
     for name in ("defl_front", "defl_rear"):
-        assert got[name] == pytest.approx(ref["defl"], rel=1e-9, abs=0.0), name
+        assert got[name] == pytest.approx(ref["defl"], rel=1.2e-11, abs=0.0), name
     for name in ("f_act_front", "f_act_rear"):
-        assert 2 * got[name] == pytest.approx(ref["f_act"], rel=1e-9, abs=1e-12), name
-    # no pitch: its acceleration at the ends is round-off beside the bounce (measured 1e-15 relative)
-    assert rs.MK3_COACH.l * got["thdd_c"] <= 1e-12 * got["zdd_c"]
+        assert 2 * got[name] == pytest.approx(ref["f_act"], rel=1.2e-11, abs=1e-12), name
+    # no pitch: the symmetric coach on level rails does not excite it, and what comes out is the pitch response to
+    # the round-off that breaks the symmetry, first order in it: a backward error E (‖E‖ ≤ n eps ‖A‖) through the
+    # pitch row's resolvent gives l σ_θ̈ ≤ l n eps ‖A‖ ‖c_θ(sI − A)⁻¹‖_∞ √tr P, over σ_z̈: 6.1e-12, 2.8e-12,
+    # 3.7e-12 and 1.4e-11 for the four controllers
+    assert rs.MK3_COACH.l * got["thdd_c"] <= 1.5e-11 * got["zdd_c"]
 
 
 def test_the_closed_form_at_zero_delay_is_one_lyapunov_solution():

@@ -22,16 +22,56 @@ def nominal():
     return rs.lqg_at_deflection(rs.MK3, TRACK, SKY.defl)
 
 
-def test_kalman_gain_equals_python_control():
+def _filter_riccati_gain(A, G, W, C, V, digits=40):
+    """The Kalman gain S Cᵀ V⁻¹ of the stabilising solution of A S + S Aᵀ − S Cᵀ V⁻¹ C S + G W Gᵀ = 0, to ``digits``
+    digits, independently of any Riccati solver: Newton–Kleinman steps (each a Lyapunov equation, solved as its
+    Kronecker system) in mpmath from S = 0, which converge because A, the passive vehicle, is stable
+    (Kleinman 1968)."""
+    import mpmath as mp
+
+    with mp.workdps(digits):
+        n = A.shape[0]
+        A_, C_, G_, W_ = (mp.matrix(M.tolist()) for M in (A, C, G, W))
+        Vinv = mp.inverse(mp.matrix(V.tolist()))
+        S = mp.zeros(n, n)
+        for _ in range(100):
+            F = A_ - S * C_.T * Vinv * C_
+            Q = S * C_.T * Vinv * C_ * S + G_ * W_ * G_.T
+            K = mp.zeros(n * n, n * n)
+            for i in range(n):
+                for j in range(n):
+                    for k in range(n):
+                        K[i * n + j, k * n + j] += F[i, k]
+                        K[i * n + j, i * n + k] += F[j, k]
+            x = mp.lu_solve(K, -mp.matrix([Q[i, j] for i in range(n) for j in range(n)]))
+            new = mp.matrix([[x[i * n + j] for j in range(n)] for i in range(n)])
+            done = mp.mnorm(new - S, 1) <= mp.mpf(10) ** (5 - digits) * mp.mnorm(new, 1)
+            S = new
+            if done:
+                break
+        else:
+            raise AssertionError("Newton–Kleinman did not converge")
+        L = S * C_.T * Vinv
+        return np.array([[float(L[i, j]) for j in range(L.cols)] for i in range(L.rows)])
+
+
+def test_kalman_gain_is_the_filter_riccati_solution_and_python_control_s():
     c = rs.LQG(rs.MK3, TRACK, 30.0)
     problem = h2_problem(rs.MK3, TRACK, None, False, False)
     keep = np.array([s != "z_t" for s in PLANT.states])
     Cm = PLANT.C[[PLANT.output_index("zdd_v"), PLANT.output_index("defl")]][:, keep]
     V = np.diag([0.5 * c.noise.acc ** 2, 0.5 * c.noise.defl ** 2])
-    L, _, _ = control.lqe(problem.A, problem.g[:, None], Cm, np.array([[TRACK.intensity]]), V)
-    # two Riccati solvers on a filter with gains from 1e-3 to 1e7; ours (each measurement scaled by its noise) meets
-    # a 40-digit Newton–Kleinman solution to 4e-12, python-control's lqe differs from it by 1.06e-7 in one entry
-    np.testing.assert_allclose(c.L, L, rtol=2e-7)
+    W = np.array([[TRACK.intensity]])
+    exact = _filter_riccati_gain(problem.A, problem.g[:, None], W, Cm, V)
+    # the package solves the equation with each measurement scaled by its noise (unit measurement weight): its
+    # error is eps times the scaled Hamiltonian's conditioning, about 1e-12 of the largest gain (the gains span
+    # 4e-3 to 4e5); 1e-11 leaves a factor 10
+    np.testing.assert_allclose(c.L, exact, rtol=0, atol=1e-11 * np.abs(exact).max())
+    # python-control's lqe solves it unscaled, with measurement intensities 6e4 apart ((2.45e-4 / 1e-6)^2): its
+    # error is eps times that times the Hamiltonian's conditioning (1e2 to 1e3), 1e-9 to 1e-8 of the largest gain
+    # depending on the BLAS kernel's rounding; 1e-7 is a factor 10 above that
+    L, _, _ = control.lqe(problem.A, problem.g[:, None], Cm, W, V)
+    np.testing.assert_allclose(L, exact, rtol=0, atol=1e-7 * np.abs(exact).max())
 
 
 def test_lqg_is_a_controller_of_the_package(nominal):

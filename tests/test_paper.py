@@ -22,29 +22,34 @@ PLANT = quarter_car(MK3)
 @pytest.mark.parametrize("c_sky", [1e3, 30e3, 50e3, 1e6])
 def test_open_loop_force_is_c_sky_times_the_passive_body_velocity(c_sky):
     """Ideal law: f = -c zd_v,passive, so sigma_f = c sigma(zd_v) of the passive plant exactly. The two sides are
-    Lyapunov solutions of different systems (10 and 5 track-relative states); the copy's block does not depend
-    on c, and the solver's round-off is ~1e-15 relative here, so 1e-12 is tight but safe."""
+    Lyapunov solutions of different systems (10 and 5 track-relative states), each sigma good to ½ κ n eps (κ =
+    2 ‖PQ‖_* ‖A‖/σ², the Gramians' condition, test_control; the quadratic forms do not cancel): κ = 3.3e2 for the
+    plant, 3.8e2–2.7e3 for the open loop (largest at 1 MN·s/m), so the two are within 3.2e-12."""
     sigma_v = stationary_rms(PLANT, TRACK, ("zd_v",))["zd_v"]
     rms = stationary_rms(paper.open_loop(MK3, Skyhook(c_sky, fc=None)), TRACK, ("f_act",))
-    assert rms["f_act"] == pytest.approx(c_sky * sigma_v, rel=1e-12)
+    assert rms["f_act"] == pytest.approx(c_sky * sigma_v, rel=4e-12)
 
 
 def test_practical_open_loop_force_is_c_sky_times_the_filtered_passive_velocity():
     """Practical law: sigma_f = c sigma(v_hat passive). Reference: the estimate output of a zero-gain closed loop
-    (the filter hanging on the passive plant), built by close_loop, independently. Same round-off argument;
-    the filter adds two states and a wider spread of time scales (measured ~1e-14), hence 1e-12."""
+    (the filter hanging on the passive plant), built by close_loop, independently. The same bound as above: the
+    filter's two states and slower time scale raise κ to 1.3e3 for the zero-gain loop and 7.4e2–9.4e2 for the open
+    ones, so the two are within 2.3e-12."""
     sigma_est = stationary_rms(close_loop(PLANT, Skyhook(0.0, fc=0.1, zeta=0.7)), TRACK, ("zd_v_est",))["zd_v_est"]
     forces = [paper.open_loop_ride_quality(MK3, Skyhook(c, fc=0.1, zeta=0.7), TRACK).total.force
               for c in (30e3, 40e3, 50e3)]
     for c, f in zip((30e3, 40e3, 50e3), forces):
-        assert f == pytest.approx(c * sigma_est, rel=1e-12)
+        assert f == pytest.approx(c * sigma_est, rel=3e-12)
 
 
 def test_open_loop_responses_to_the_force_alone_are_exactly_linear_in_c_sky():
     rides = {c: paper.open_loop_ride_quality(MK3, Skyhook(c), TRACK) for c in (20e3, 40e3)}
     lo, hi = rides[20e3], rides[40e3]
-    for name in ("acc", "defl", "force"):   # the force-only response doubles with c (round-off only)
-        assert getattr(hi.force_only, name) == pytest.approx(2 * getattr(lo.force_only, name), rel=1e-12)
+    # the force-only response doubles with c: two solves of 12-state open loops that differ in the gain's block,
+    # each σ good to ½ κ n eps + ½ (2n+1) u F (κ = 2 ‖PQ‖_* ‖A‖/σ² ≤ 2.7e3, F ≤ 5.9e2 for the acceleration, whose
+    # passive and forced parts cancel in the Schur basis; test_control): within 7.3e-12
+    for name in ("acc", "defl", "force"):
+        assert getattr(hi.force_only, name) == pytest.approx(2 * getattr(lo.force_only, name), rel=8e-12)
     # the total is not proportional (the passive part stays): this is what tells open from closed loops
     assert hi.total.acc != pytest.approx(2 * lo.total.acc, rel=0.05)
     # the passive copy is the passive vehicle (1e-10: Lyapunov solves of different sizes)
@@ -161,6 +166,8 @@ def test_printed_eq1_row_is_errata_s_transcription_of_the_paper():
     values = {getattr(errata, n): getattr(MK3, n) for n in ("k_sz", "k_rz", "c_rz")}
     expected = np.array([float(x.subs(values)) for x in coefficients], dtype=float)
     model = paper.printed_eq1_model(MK3)
+    # one closed formula evaluated twice, in IEEE arithmetic alone (no BLAS): the package's one division against
+    # SymPy's product with the rounded 1/c_rz, at most 3 roundings of u = 1.1e-16 (the sum k_sz − k_rz is exact)
     np.testing.assert_allclose(model.A[2], expected, rtol=1e-15)
     # everything else is the derived model
     others = [i for i in range(6) if i != 2]

@@ -136,14 +136,17 @@ def test_the_lag_is_gone(fs):
 @pytest.mark.parametrize("weighting", ["Wb", "Wd"])
 def test_time_filter_is_exact_for_its_discretisation(fs, weighting):
     """The recursion (Schur form) reproduces the discretisation's own frequency response on every Fourier term of a
-    periodic signal: equal to 1e-10 of the peak (rounding: <= 2e-13 observed)."""
+    periodic signal, to the round-off of both routes over the filter's memory (the 0.4 Hz high pass, fs/1.78
+    samples): the recursion's (n + 6 taps) eps per step through Σ_k |C Φ^k| (≤ 1.1e3), at most 4.0e-12 of the
+    peak; the frequency response's n eps κ(zI − Φ) (κ ≤ 1.3e3) on terms summing to 6.6 times the peak, at most
+    1.5e-11 (both at 1 kHz): 2e-11 of the peak."""
     x, spectrum = periodic_signal(fs, 20.0, body_psd, seed=1)
     f = np.fft.rfftfreq(x.size, 1 / fs)
     response = np.zeros(f.size, dtype=complex)
     response[1:] = we.discrete_response(weighting, f[1:], fs)        # the signal holds nothing at 0 Hz
     expected = np.fft.irfft(response * spectrum, x.size)
     y = steady_weighted(x, fs, weighting)
-    assert np.max(np.abs(y - expected)) <= 1e-10 * np.max(np.abs(expected))
+    assert np.max(np.abs(y - expected)) <= 2e-11 * np.max(np.abs(expected))
 
 
 @pytest.mark.parametrize("fs", (100.0, 200.0, 500.0, 1000.0, 5000.0))

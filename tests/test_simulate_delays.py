@@ -33,10 +33,14 @@ def test_simulate_equals_lsim_with_the_delayed_inputs_built_by_hand(params, cont
     ours = rs.simulate(system, t, v, speed=TRACK.speed)
     U = _delayed_inputs(v, whole_sample_shifts(wheelset_delays(system, TRACK.speed), dt))
     _, y, _ = signal.lsim(signal.StateSpace(system.A, system.G, system.C, system.H), U, t, interp=False)
+    # both are exact zero-order holds; they differ by the round-off carried along the recursion: expm's Φ and Γ are
+    # good to about eps |A| dt (scaling and squaring; max|A| dt = 5.5 and 3.4 for the first two, 3.6e3 with the
+    # actuator's force state beside displacements), and lsim's track states, poles at z = 1, carry an error
+    # undamped through all N steps: N eps |A| dt of the peak, 7.3e-12, 4.6e-12 and 4.8e-9
+    tol = t.size * np.finfo(float).eps * np.abs(system.A).max() * dt
     for k, name in enumerate(system.outputs):
         peak = np.abs(y[:, k]).max()
-        # both are exact zero-order holds; they differ by round-off (measured ~1e-12 of the peak)
-        assert np.abs(ours[name] - y[:, k]).max() <= 1e-10 * peak, name
+        assert np.abs(ours[name] - y[:, k]).max() <= tol * peak, name
 
 
 def _dense(system, t, v, shifts):
