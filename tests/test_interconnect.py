@@ -216,17 +216,17 @@ def test_outputs_of_one_name_that_agree_are_kept_once():
 
 def test_interconnect_refusals():
     plant = quarter_car(MK3)
-    with pytest.raises(ValueError, match="at least one"):
+    with pytest.raises(ValueError, match="systems is empty"):
         interconnect()
     with pytest.raises(TypeError, match=r"systems\[1\]"):
         interconnect(plant, "controller")
     with pytest.raises(TypeError, match=r"systems\[0\]"):
         interconnect([plant])
-    with pytest.raises(ValueError, match="state 'z_v' is in two blocks"):
+    with pytest.raises(ValueError, match=r"systems\[0\] and systems\[1\] both have the state 'z_v'"):
         interconnect(plant, plant)
     a = _block("a", ("u",), ("ya",))
     b = _block("b", ("u",), ("yb",))
-    with pytest.raises(ValueError, match="input name appears in two blocks"):
+    with pytest.raises(ValueError, match=r"systems\[0\] and systems\[1\] both have the input 'u'"):
         interconnect(a, b)
     c = _block("c", ("y",), ("yc",))
     d1, d2 = _block("d1", (), ("y",)), _block("d2", (), ("y",))

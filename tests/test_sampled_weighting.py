@@ -281,7 +281,7 @@ def test_fs_and_t_give_the_same_weighting():
     (lambda: we.discrete_response("Wb", [0.0], 200.0), ValueError, "f_hz"),
     (lambda: we.discrete_response("Wb", [10.0], 200.0, "tustin"), ValueError, "method = 'tustin'"),
     (lambda: we.discrete_response("Wb", [10.0], 200.0, None), TypeError, "method = None"),
-    (lambda: rs.gain_error_table(rates=(50.0,)), ValueError, "fs = 50.0 Hz is below"),
+    (lambda: rs.gain_error_table(rates=(50.0,)), ValueError, r"rates\[0\] = 50.0 Hz is below"),
     (lambda: rs.gain_error_table(rates=()), ValueError, "rates is empty"),
     (lambda: rs.gain_error_table(rates=200.0), TypeError, "rates"),
     (lambda: rs.gain_error_table(f_hz=[2.0, 1.0]), ValueError, "f_hz must increase"),

@@ -278,7 +278,7 @@ def test_join_cutoffs_refuses_mismatched_sweeps(result):
         to.join_cutoffs(result, other)
     with pytest.raises(ValueError, match="zeta"):
         to.join_cutoffs(result, rs.sweep(rs.MK3, TRACK, c_sky=GAINS, fc=[0.1], zeta=0.5))
-    with pytest.raises(ValueError, match="at least one"):
+    with pytest.raises(ValueError, match="results is empty"):
         to.join_cutoffs()
 
 

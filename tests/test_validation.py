@@ -10,6 +10,7 @@ sweep_points' checks), test_tradeoff (wrong types), test_comfort (gains at any f
 (optimum_gain's c_range), test_interconnect (with_outputs).
 """
 
+import dataclasses
 import math
 
 import numpy as np
@@ -105,6 +106,8 @@ POINT = rs.design_point(SWEEP, 1)
 RESPONSE = rs.simulate(PLANT, T, ZERO)
 LAW = rs.Skyhook(30e3).realisation()
 COACH = rs.side_view(rs.MK3_COACH)
+# several wheelsets and no positions along the vehicle: their delays are unknown
+UNPLACED = dataclasses.replace(COACH, positions={})
 RECORDING = rs.Recording(t0=0.0, fs=1e3, acc={"z": ZERO})
 
 
@@ -210,12 +213,12 @@ CASES = {
         (lambda: rs.gradient_velocity([0.0]), ValueError, "t"),
     ],
     "interconnect": [
-        (lambda: rs.interconnect(), ValueError, "at least one"),
+        (lambda: rs.interconnect(), ValueError, "systems is empty"),
         (lambda: rs.interconnect(PLANT, "law"), TypeError, r"systems\[1\]"),
         (lambda: rs.interconnect(PLANT, PLANT), ValueError, "state 'z_v'"),
     ],
     "join_cutoffs": [
-        (lambda: rs.join_cutoffs(), ValueError, "at least one"),
+        (lambda: rs.join_cutoffs(), ValueError, "results is empty"),
         (lambda: rs.join_cutoffs(SWEEP, rs.sweep(rs.MK3, TRACK, [1.0, 2.0], [0.1])), ValueError, "c_sky"),
     ],
     "least_cost": [
@@ -227,7 +230,7 @@ CASES = {
     "output_psd": [
         (lambda: rs.output_psd(PLANT, TRACK, "nope", [1.0]), ValueError, "output"),
         (lambda: rs.output_psd(PLANT, TRACK, "defl", [-1.0]), ValueError, "f_hz"),
-        (lambda: rs.output_psd(LAW, TRACK, "f_act", [1.0]), ValueError, "one track velocity"),
+        (lambda: rs.output_psd(LAW, TRACK, "f_act", [1.0]), ValueError, "drives a track velocity"),
     ],
     "pareto_front": [
         (lambda: rs.pareto_front([1.0, 2.0], [1.0]), ValueError, "same length"),
@@ -342,7 +345,7 @@ CASES = {
                        (lambda: rs.evaluated_band(None), TypeError, "fs")],
     "gain_error_table": [
         (lambda: rs.gain_error_table("nope"), ValueError, "weighting"),
-        (lambda: rs.gain_error_table(rates=[20.0]), ValueError, "fs"),
+        (lambda: rs.gain_error_table(rates=[20.0]), ValueError, r"rates\[0\] = 20.0 Hz"),
         (lambda: rs.gain_error_table(method="tustin"), ValueError, "method"),
         (lambda: rs.gain_error_table(f_hz=[0.0, 1.0]), ValueError, "f_hz"),
     ],
@@ -410,7 +413,7 @@ CASES = {
     "delay_step": [
         (lambda: rs.delay_step(COACH, 0.0, 1e-3), ValueError, "speed"),
         (lambda: rs.delay_step(COACH, 31.0, -1e-3), ValueError, "max_dt"),
-        (lambda: rs.delay_step(PLANT, 31.0, 1e-3), ValueError, "positions"),
+        (lambda: rs.delay_step(UNPLACED, 31.0, 1e-3), ValueError, "positions"),
         (lambda: rs.delay_step(rs.MK3_COACH, 31.0, 1e-3), TypeError, "system"),
     ],
     "geometric_filters": [
@@ -437,7 +440,7 @@ CASES = {
         (lambda: rs.track_response(COACH, "nope", [1.0], 31.0), ValueError, "output"),
         (lambda: rs.track_response(COACH, "zdd_c", [0.0], 31.0), ValueError, "f_hz"),
         (lambda: rs.track_response(COACH, "zdd_c", [1.0], None), TypeError, "speed"),
-        (lambda: rs.track_response(PLANT, "zdd_v", [1.0], 31.0), ValueError, "positions"),
+        (lambda: rs.track_response(UNPLACED, "zdd_c", [1.0], 31.0), ValueError, "positions"),
     ],
     # --- railsusp_nb.paper
     "h2_bound": [(lambda: rs.h2_bound(rs.MK3, TRACK, 0.0), ValueError, "defl_rms"),

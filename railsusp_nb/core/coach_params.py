@@ -96,9 +96,12 @@ class CoachParams:
                              "not a mix")
         for field in dataclasses.fields(self):
             value = getattr(self, field.name)
-            if value is None:
-                continue
             low, high, unit = RANGES[field.name]
+            if value is None:
+                if field.name in AIR_SPRING + SIMPLE_SECONDARY:   # the other kind of secondary: absent
+                    continue
+                raise TypeError(f"{field.name} = None is not a real number; valid range: {low:g} to {high:g} {unit} "
+                                "(every coach has it; only the secondary's values of the other kind may be None)")
             # frozen: validated floats are written back through object.__setattr__
             object.__setattr__(self, field.name, _checks.within(field.name, value, low, high, unit))
         if not self.a < self.l:

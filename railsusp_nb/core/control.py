@@ -32,7 +32,7 @@ import numpy as np
 from . import _checks
 from .interconnect import feedback, interconnect, rename, series
 from .model import LinearModel
-from .stationary import delayed_relative, track_relative
+from .stationary import NotStableError, delayed_relative, track_relative
 from .threads import single_threaded
 
 __all__ = ["Controller", "Skyhook", "close_loop", "first_order_lag", "actuator_stations", "station_law",
@@ -255,6 +255,8 @@ def close_loop(model: LinearModel, controller: Controller) -> LinearModel:
     block = controller.realisation() if for_plant is None else for_plant(model)
     _checks.instance("controller.realisation()", block, LinearModel, "a LinearModel block")
     closed = feedback(model, block)
-    # raises NotStableError, naming the eigenvalue, if the loop is not stable
-    (delayed_relative if len(closed.tracks) > 1 else track_relative)(closed)
+    try:
+        (delayed_relative if len(closed.tracks) > 1 else track_relative)(closed)
+    except NotStableError as exc:
+        raise NotStableError(f"controller = {controller!r:.200} makes the loop unstable: {exc}") from None
     return closed

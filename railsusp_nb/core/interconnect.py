@@ -36,23 +36,28 @@ def _system(name: str, value: object) -> LinearModel:
                             "or a controller's realisation())")
 
 
-def _stack(systems: tuple[LinearModel, ...]) -> tuple[dict, list[str]]:
+def _stack(systems: tuple[LinearModel, ...], roles: tuple[str, ...]) -> tuple[dict, list[str]]:
     """The blocks side by side (shared disturbances and their track states merged): the matrices and data of the
-    stack, and the output name of each row of C (duplicates kept, resolved after the connection)."""
+    stack, and the output name of each row of C (duplicates kept, resolved after the connection). ``roles`` name
+    the blocks as the caller's parameters ("systems[0]", "plant", …) for the messages."""
     order: list[str] = []
     owner_block: dict[str, int] = {}
     for b, s in enumerate(systems):
         for k, name in enumerate(s.states):
             if name in owner_block:
                 if s.roles[k] != "track":
-                    raise ValueError(f"state {name!r} is in two blocks; rename one "
+                    raise ValueError(f"{roles[owner_block[name]]} and {roles[b]} both have the state {name!r} (the "
+                                     "same block twice?); valid: blocks with states of their own — rename one "
                                      "(railsusp_nb.core.interconnect.rename)")
                 continue
             owner_block[name] = b
             order.append(name)
     inputs = [name for s in systems for name in s.inputs]
-    if len(set(inputs)) != len(inputs):
-        raise ValueError(f"an input name appears in two blocks: {inputs}; each input is driven once")
+    for name in dict.fromkeys(inputs):
+        driven = [roles[b] for b, s in enumerate(systems) if name in s.inputs]
+        if len(driven) > 1:
+            raise ValueError(f"{' and '.join(driven)} both have the input {name!r}; valid: each input in one block "
+                             "(it is driven once)")
     disturbances = list(dict.fromkeys(name for s in systems for name in s.disturbances))
     tracks: dict[str, str] = {}
     positions: dict[str, float] = {}
@@ -116,9 +121,15 @@ def interconnect(*systems: LinearModel) -> LinearModel:
     outputs of one name that disagree, or an algebraic loop without a solution."""
     __tracebackhide__ = True
     if not systems:
-        raise ValueError("interconnect needs at least one system; got none")
-    systems = tuple(_system(f"systems[{k}]", s) for k, s in enumerate(systems))
-    stack, names = _stack(systems)
+        raise ValueError("systems is empty; valid: one or more LinearModel blocks, interconnect(plant, controller)")
+    return _interconnect(tuple(_system(f"systems[{k}]", s) for k, s in enumerate(systems)),
+                         tuple(f"systems[{k}]" for k in range(len(systems))))
+
+
+def _interconnect(systems: tuple[LinearModel, ...], roles: tuple[str, ...]) -> LinearModel:
+    """:func:`interconnect` of checked ``systems``, named ``roles`` in messages."""
+    __tracebackhide__ = True
+    stack, names = _stack(systems, roles)
     # the block that owns each row, so that a block is never connected to its own output
     row_block = [b for b, s in enumerate(systems) for _ in s.outputs]
     input_block = [b for b, s in enumerate(systems) for _ in s.inputs]
@@ -184,7 +195,7 @@ def series(first: LinearModel, second: LinearModel) -> LinearModel:
     if set(first.inputs) & set(second.outputs):
         raise ValueError(f"second's outputs {set(first.inputs) & set(second.outputs)} would drive first's inputs: "
                          "that is a feedback loop (railsusp_nb.core.interconnect.feedback)")
-    return interconnect(first, second)
+    return _interconnect((first, second), ("first", "second"))
 
 
 def feedback(plant: LinearModel, controller: LinearModel) -> LinearModel:
@@ -203,7 +214,7 @@ def feedback(plant: LinearModel, controller: LinearModel) -> LinearModel:
     if undriven:
         raise ValueError(f"the controller does not drive the plant's input(s) {undriven}; its outputs: "
                          f"{controller.outputs}")
-    return interconnect(plant, controller)
+    return _interconnect((plant, controller), ("plant", "controller"))
 
 
 def rename(system: LinearModel, *, states: Mapping[str, str] | None = None,

@@ -121,8 +121,10 @@ class LinearModel:
                                  "disturbances and outputs)")
             array = _readonly(raw, shape)
             if not np.all(np.isfinite(array)):
-                raise ValueError(f"{name} holds non-finite values" + (
-                    f": the parameters {self.params!r:.120} give no usable model" if self.params is not None else ""))
+                where = tuple(int(k) for k in np.argwhere(~np.isfinite(array))[0])
+                raise ValueError(f"{name}{list(where)} = {float(array[where])!r} is not finite; valid: finite "
+                                 "numbers" + (
+                    f" (the parameters {self.params!r:.120} give no usable model)" if self.params is not None else ""))
             object.__setattr__(self, name, array)
         for name in ("tracks", "labels", "positions"):
             _checks.instance(name, getattr(self, name), Mapping, "a mapping (dict)")

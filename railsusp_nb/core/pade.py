@@ -139,10 +139,16 @@ def pade_lesson(system: LinearModel, track: RandomTrack, orders: tuple[int, ...]
         raise ValueError(f"system runs on {len(system.tracks)} wheelset(s): a Padé lesson needs delays between "
                          "several, e.g. railsusp_nb.side_view(railsusp_nb.MK3_COACH)")
     orders = tuple(_checks.integer("orders", k, minimum=1) for k in _checks.sequence("orders", orders, "orders 1 to 20"))
+    if not orders or max(orders) > 20 or len(set(orders)) != len(orders):
+        raise ValueError(f"orders = {orders!r}; valid: one or more different Padé orders, each 1 to 20")
     outputs = _checks.names("outputs", outputs, system.outputs)
     f = np.linspace(0.1, 20.0, 2000) if f_hz is None else _checks.array("f_hz", f_hz, minimum=0.0, strict=True,
                                                                          unit="Hz")
-    band_hz = _checks.positive("band_hz", band_hz, "Hz")
+    if f.size < 3 or np.any(np.diff(f) <= 0.0):
+        raise ValueError(f"f_hz has {f.size} frequencies{'' if f.size < 3 else ' that do not increase'}; valid: "
+                         "three or more increasing frequencies > 0 Hz")
+    band_hz = _checks.within("band_hz", band_hz, f[0], f[-2], "Hz (the band above it is integrated over f_hz, so it "
+                             "must leave two frequencies of f_hz above it)")
     exact_rms = stationary_rms(system, track, outputs)      # refuses outputs without a finite r.m.s.
     tau = wheelset_delays(system, track.speed)
     form = delayed_relative(system)

@@ -41,10 +41,24 @@ __all__ = ["Response", "simulate", "discretise", "max_time_step", "uniform_step"
 
 @dataclass(frozen=True)
 class Response:
-    """Time response: ``t`` [s] and ``y``, every output of the system by name (SI units)."""
+    """Time response: ``t`` [s] and ``y``, every output of the system by name (SI units): ``t`` increasing, each
+    output an array of its length (``ValueError``/``TypeError`` otherwise)."""
 
     t: np.ndarray
     y: Mapping[str, np.ndarray]
+
+    def __post_init__(self) -> None:
+        __tracebackhide__ = True
+        t = _checks.array("t", self.t, unit="s")
+        if t.size < 2 or not np.all(t[1:] > t[:-1]):
+            raise ValueError(f"t must hold at least 2 increasing times [s]; got {t.size} that "
+                             f"{'do not increase' if t.size >= 2 else 'are too few'}")
+        _checks.instance("y", self.y, Mapping, "a mapping of output names to arrays, one value per time")
+        for name, values in self.y.items():
+            if not isinstance(name, str) or not isinstance(values, np.ndarray) or values.shape != t.shape:
+                raise ValueError(f"y[{name!r}] has shape {np.shape(values)}; valid: an array of shape {t.shape}, "
+                                 "one value per time of t")
+        object.__setattr__(self, "t", t)
 
     def __getitem__(self, name: str) -> np.ndarray:
         __tracebackhide__ = True

@@ -28,11 +28,11 @@ BAND_LOW_HZ = 0.4
 BAND_HIGH_HZ = 80.0
 
 
-def _rate(fs: object) -> float:
+def _rate(fs: object, name: str = "fs") -> float:
     __tracebackhide__ = True
-    x = _checks.real("fs", fs, f">= {MIN_RATE_HZ:g} Hz")
+    x = _checks.real(name, fs, f">= {MIN_RATE_HZ:g} Hz")
     if x < MIN_RATE_HZ:
-        raise ValueError(f"fs = {fs!r} Hz is below the accepted sample rates; valid range: >= {MIN_RATE_HZ:g} Hz "
+        raise ValueError(f"{name} = {fs!r} Hz is below the accepted sample rates; valid range: >= {MIN_RATE_HZ:g} Hz "
                          f"(the weighting must be evaluated within 1 % up to {F_TOP_RATIO * MIN_RATE_HZ:g} Hz, "
                          "nearly an octave above W_b's upper corner at 16 Hz)")
     return x

@@ -35,19 +35,30 @@ def stability_limit(params: VehicleParams, controller_of_gain: Callable[[float],
     if not callable(controller_of_gain):
         raise TypeError(f"controller_of_gain = {controller_of_gain!r:.80} is not callable; valid: a function of "
                         "the gain [N*s/m] returning a controller, e.g. lambda c: railsusp_nb.Skyhook(c)")
-    upper = _checks.positive("upper", upper, "N*s/m")
+    upper = _checks.within("upper", upper, 0.0, 1e8, "N*s/m (the largest gain of railsusp_nb.Skyhook)")
+    if upper == 0.0:
+        raise ValueError("upper = 0.0 N*s/m is out of range; valid range: 0 < upper <= 1e8 N*s/m")
     rtol = _checks.within("rtol", rtol, 1e-12, 1e-2)
     plant = quarter_car(params)
 
+    def controller(c: float) -> Controller:
+        __tracebackhide__ = True
+        made = controller_of_gain(c)
+        if not isinstance(made, Controller):
+            raise TypeError(f"controller_of_gain({c:g}) returned {made!r:.60}, a {type(made).__name__}; valid: a "
+                            "controller, e.g. lambda c: railsusp_nb.Skyhook(c)")
+        return made
+
     def stable(c: float) -> bool:
         try:
-            close_loop(plant, controller_of_gain(c))
+            close_loop(plant, controller(c))
         except NotStableError:
             return False
         return True
 
     if not stable(0.0):
-        raise NotStableError("the loop is not stable at gain 0, so there is no stability limit to find")
+        raise NotStableError(f"controller_of_gain(0) = {controller(0.0)!r:.120} is already unstable, so there is no "
+                             "stability limit to find; valid: a family whose loop is stable at gain 0")
     if stable(upper):
         return math.inf
     lo, hi = 0.0, upper

@@ -43,6 +43,9 @@ __all__ = ["SweepResult", "sweep", "sweep_points"]
 _COND_LIMIT = 1e6
 # samples per stride of the gradient peak's coarse search
 _STRIDE = 32
+#: The most design points one sweep solves at once (each holds a few n x n complex matrices: 10⁵ points of the
+#: 8-state loop take about 0.5 GB together; a larger map is several sweeps joined with join_cutoffs).
+MAX_POINTS = 100_000
 
 
 @dataclass(frozen=True)
@@ -64,6 +67,28 @@ class SweepResult(RmsDisplay, GradientDisplay):
     gradient_settled: np.ndarray
     stable: np.ndarray
     shape: tuple[int, int]
+
+    def __post_init__(self) -> None:
+        __tracebackhide__ = True
+        shape = _checks.sequence("shape", self.shape, "(number of gains, number of cut-offs)")
+        if len(shape) != 2:
+            raise ValueError(f"shape = {self.shape!r} is not (number of gains, number of cut-offs)")
+        rows, columns = (_checks.integer(f"shape[{k}]", n, minimum=1) for k, n in enumerate(shape))
+        object.__setattr__(self, "shape", (rows, columns))
+        object.__setattr__(self, "zeta", _checks.within("zeta", self.zeta, 0.05, 10.0))
+        stable = np.asarray(self.stable)
+        if stable.dtype != bool or stable.shape != (rows * columns,):
+            raise ValueError(f"stable must be {rows * columns} booleans, one per design point of shape {self.shape}")
+        for name in ("c_sky", "fc", "acc", "defl", "force", "gradient_peak", "gradient_settled"):
+            values = _checks.array(name, getattr(self, name), nan=True, unit="(NaN only where a row is unstable)")
+            if values.shape != stable.shape:
+                raise ValueError(f"{name} has {values.size} rows; valid: {stable.size}, one per design point")
+            # NaN marks an unstable row (and fc of the ideal law); a stable row's figures are numbers
+            if name not in ("c_sky", "fc") and np.isnan(values[stable]).any():
+                raise ValueError(f"{name} holds NaN in a stable row; valid: numbers where stable is True")
+            object.__setattr__(self, name, values)
+        if np.isnan(self.c_sky).any() or np.any(self.c_sky < 0.0):
+            raise ValueError("c_sky holds NaN or a negative gain; valid: finite gains >= 0 N*s/m")
 
     def grid(self, name: str) -> np.ndarray:
         """Column ``name`` as a (len(c_sky), len(fc)) array, for maps and contours."""
@@ -112,6 +137,10 @@ def sweep(params: VehicleParams, track: RandomTrack, c_sky: object, fc: object =
     """
     __tracebackhide__ = True
     gains, cutoffs = _design_args(params, track, c_sky, fc, zeta, actuator_hz)
+    if gains.size * len(cutoffs) > MAX_POINTS:
+        raise ValueError(f"c_sky ({gains.size} gains) x fc ({len(cutoffs)} cut-offs) makes "
+                         f"{gains.size * len(cutoffs)} design points; valid: at most {MAX_POINTS} per sweep (split the "
+                         "cut-offs over several sweeps and railsusp_nb.join_cutoffs them)")
     gradient = _checks.non_zero("gradient", gradient, 0.1)
     accel_limit = _checks.positive("accel_limit", accel_limit, "m/s^2")
     horizon = _checks.within("horizon", horizon, 1.0, 3600.0, "s")

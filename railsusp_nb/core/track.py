@@ -59,12 +59,19 @@ def step_velocity(t: np.ndarray, height: float = 0.2, duration: float = 0.3, sta
     step down. ``0 < |height| <= 10`` m/s (faster is no track).
 
     Sampled as ``height`` where ``start <= t < start + duration``: on a zero-order-hold grid whose step divides
-    ``start`` and ``duration`` the rise is exact."""
+    ``start`` and ``duration`` the rise is exact. The whole pulse must lie on the grid, ``t[0] <= start`` and
+    ``start + duration <= t[-1]``: a pulse cut off by the grid's end would be a smaller step than the one asked
+    for, and one after it no step at all."""
     __tracebackhide__ = True
     t = _times(t)
     height = _checks.non_zero("height", height, 10.0, "m/s")
     duration = _checks.positive("duration", duration, "s")
     start = _checks.non_negative("start", start, "s")
+    if not t[0] <= start < t[-1]:
+        raise ValueError(f"start = {start!r} s is off the time grid; valid range: {t[0]:g} to {t[-1]:g} s (t)")
+    if start + duration > t[-1] * (1 + 1e-12):
+        raise ValueError(f"duration = {duration!r} s runs past the end of the time grid; valid range: 0 < duration "
+                         f"<= {t[-1] - start:g} s (t ends at {t[-1]:g} s, the pulse starts at {start:g} s)")
     # a relative guard so that grid points that are start + k dt in exact arithmetic fall on the intended side
     eps = 1e-9 * float(np.max(np.abs(t)))
     return np.where((t >= start - eps) & (t < start + duration - eps), height, 0.0)
@@ -74,14 +81,21 @@ def gradient_velocity(t: np.ndarray, gradient: float = 0.01, speed: float = 31.0
                       start: float = 1.0) -> np.ndarray:
     """The deterministic gradient transition: from level track onto a ``gradient`` (1 % = 0.01; negative:
     downhill) at ``speed`` [m/s], the vertical velocity moving to ``gradient × speed`` (0.31 m/s) with the vertical
-    acceleration held at ``accel_limit`` [m/s²] (0.2 m/s², as the paper states), from ``start`` [s].
-    ``0 < |gradient| <= 0.1``: the small-angle track model needs a small slope."""
+    acceleration held at ``accel_limit`` [m/s²] (0.2 m/s², as the paper states), from ``start`` [s], which must
+    lie on the grid ``t``. ``0 < |gradient| <= 0.1``: the small-angle track model needs a small slope; ``0.1 <=
+    speed <= 150`` m/s as :class:`RandomTrack`; ``0 < accel_limit <= 10`` m/s² (a vertical curve felt as 1 g is no
+    track)."""
     __tracebackhide__ = True
     t = _times(t)
     gradient = _checks.non_zero("gradient", gradient, 0.1)
-    speed = _checks.positive("speed", speed, "m/s")
+    speed = _checks.within("speed", speed, 0.1, MAX_SPEED, "m/s")
     accel_limit = _checks.positive("accel_limit", accel_limit, "m/s^2")
+    if accel_limit > 10.0:
+        raise ValueError(f"accel_limit = {accel_limit!r} m/s^2 is out of range; valid range: 0 < accel_limit <= 10 "
+                         "m/s^2")
     start = _checks.non_negative("start", start, "s")
+    if not t[0] <= start < t[-1]:
+        raise ValueError(f"start = {start!r} s is off the time grid; valid range: {t[0]:g} to {t[-1]:g} s (t)")
     climb = gradient * speed
     return math.copysign(1.0, climb) * np.clip(accel_limit * (t - start), 0.0, abs(climb))
 

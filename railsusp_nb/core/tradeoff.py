@@ -46,6 +46,19 @@ class DesignPoint(RmsDisplay, GradientDisplay):
     gradient_settled: float
     criterion: str = ""
 
+    def __post_init__(self) -> None:
+        __tracebackhide__ = True
+        object.__setattr__(self, "index", _checks.integer("index", self.index))
+        object.__setattr__(self, "c_sky", _checks.non_negative("c_sky", self.c_sky, "N*s/m"))
+        if not (isinstance(self.fc, float) and math.isnan(self.fc)):
+            object.__setattr__(self, "fc", _checks.positive("fc", self.fc, "Hz (or NaN: the ideal law)"))
+        for name, unit in (("acc", "m/s^2"), ("defl", "m"), ("force", "N"), ("gradient_peak", "m")):
+            object.__setattr__(self, name, _checks.non_negative(name, getattr(self, name), unit))
+        object.__setattr__(self, "gradient_settled", _checks.real("gradient_settled", self.gradient_settled,
+                                                                  "a finite deflection [m]"))
+        if not isinstance(self.criterion, str):
+            raise TypeError(f"criterion = {self.criterion!r:.60} is not a str; valid: the rule in words, or ''")
+
     @property
     def ideal(self) -> bool:
         """True for the ideal law (no high-pass filter, ``fc`` NaN)."""
@@ -239,8 +252,10 @@ def join_cutoffs(*results: SweepResult) -> SweepResult:
     Every result must sweep the same c_sky values [N·s/m] and the same damping ratio ``zeta``; the joined rows are
     c-major like those of :func:`railsusp_nb.sweep`. Raises ``ValueError`` otherwise."""
     if not results:
-        raise ValueError("join_cutoffs needs at least one SweepResult; got none")
-    results = tuple(_sweep(r) for r in results)
+        raise ValueError("results is empty; valid: one or more SweepResult, e.g. join_cutoffs(sweep(..., fc=None), "
+                         "sweep(..., fc=[0.1]))")
+    results = tuple(_checks.instance(f"results[{k}]", r, SweepResult, "a SweepResult, made with railsusp_nb.sweep")
+                    for k, r in enumerate(results))
     gains = results[0].grid("c_sky")[:, 0]
     for k, r in enumerate(results[1:], start=1):
         other = r.grid("c_sky")[:, 0]

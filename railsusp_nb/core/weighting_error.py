@@ -101,7 +101,8 @@ def gain_error_table(weighting: str = "Wb", rates: object = (100.0, 200.0, 500.0
     f = _checks.array("f_hz", f_hz, minimum=0.0, strict=True, unit="Hz")
     if np.any(np.diff(f) <= 0):
         raise ValueError(f"f_hz must increase; got {f.tolist()!r:.80}")
-    fs_all = tuple(_rate(fs) for fs in _checks.sequence("rates", rates, "a sequence of sample rates >= 100 Hz"))
+    fs_all = tuple(_rate(fs, f"rates[{k}]")
+                   for k, fs in enumerate(_checks.sequence("rates", rates, "a sequence of sample rates >= 100 Hz")))
     if not fs_all:
         raise ValueError("rates is empty; valid: one or more sample rates >= 100 Hz")
     error, delay, top = {}, {}, {}

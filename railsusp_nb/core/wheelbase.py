@@ -29,10 +29,13 @@ __all__ = ["wheelset_delays", "whole_sample_shifts", "delay_step", "geometric_fi
 
 
 def _positions(system: LinearModel) -> np.ndarray:
-    """x [m] of each disturbance of ``system``, in the order of ``system.disturbances``; ``ValueError`` for a system
-    on several wheelsets without positions."""
+    """x [m] of each disturbance of ``system``, in the order of ``system.disturbances`` (a system on one wheelset,
+    the quarter car, has no positions and no delay: 0); ``ValueError`` for a system on several wheelsets without
+    positions."""
     __tracebackhide__ = True
     _checks.instance("system", system, LinearModel, "a LinearModel, e.g. railsusp_nb.side_view(railsusp_nb.MK3_COACH)")
+    if not system.positions and len(system.disturbances) == 1:
+        return np.zeros(1)
     if not system.positions:
         raise ValueError(f"system has disturbances {system.disturbances} but no wheelset positions (its positions "
                          "are empty): delays need the x [m] of each, e.g. railsusp_nb.side_view(params)")
@@ -88,8 +91,9 @@ def delay_step(system: LinearModel, speed: float, max_dt: float) -> float:
     micro = (x.max() - x) * 1e6
     spacing = np.rint(micro).astype(np.int64)
     if np.abs(micro - spacing).max() > 1e-3:
-        raise ValueError(f"the wheelset spacings {(x.max() - x).tolist()} m are not whole micrometres: give a time "
-                         "step that divides every delay yourself")
+        raise ValueError(f"system's wheelset spacings {(x.max() - x).tolist()} m (from its positions) are not whole "
+                         "micrometres, so no time step divides every delay exactly; valid: positions in whole "
+                         "micrometres (or simulate on a grid of your own whose step divides every delay)")
     unit = math.gcd(*spacing.tolist()) * 1e-6 or math.inf       # one wheelset (or all at one x): no constraint
     ds = unit / math.ceil(unit / (speed * max_dt)) if math.isfinite(unit) else speed * max_dt
     return ds / speed
