@@ -1,11 +1,17 @@
-"""Shared test set-up: a non-interactive matplotlib backend in this process (nbval kernels keep their own).
-
-No BLAS thread variable is set: the package limits its own threads (railsusp_nb.core.threads), so the tests and the
-notebooks under nbval run as a user's kernel does."""
+"""Shared test set-up: a non-interactive matplotlib backend, and one BLAS thread, in the test processes; the kernels
+that nbval and the browser test start get neither (they run as a user's kernel does, the package limiting its own
+threads: railsusp_nb.core.threads)."""
 
 import matplotlib
+import scipy.linalg  # noqa: F401  (loads SciPy's BLAS, so that the limit below reaches it too)
+from threadpoolctl import threadpool_limits
 
 matplotlib.use("Agg")
+
+# Two test workers share two cores, and many tests call NumPy, SciPy and python-control directly, outside the
+# package's own limit: with a BLAS thread pool each they only contend. A limit of this process, not an environment
+# variable, so that the kernels started from it are plain.
+threadpool_limits(limits=1, user_api="blas")
 
 
 def pytest_collection_modifyitems(items):

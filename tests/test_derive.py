@@ -13,8 +13,7 @@ from hypothesis import strategies as st
 from railsusp_nb import MK3, ROLES, VehicleParams, quarter_car
 from railsusp_nb.core.params import RANGES
 from railsusp_nb.symbolic import derive, errata
-from railsusp_nb.symbolic.network import (SIDE_VIEW, SIDE_VIEW_SIMPLE, Body, Damper, Network, Node, Output, Spring,
-                                         Track)
+from railsusp_nb.symbolic.network import SIDE_VIEW, Body, Damper, Mirror, Network, Node, Output, Spring, Track
 
 
 def hand_derived(p: VehicleParams):
@@ -241,11 +240,20 @@ def test_the_side_view_mirror_is_proven_and_carried_to_every_signal():
     assert derive.state_space(derive.QUARTER_CAR).mirror == {}
 
 
-def test_a_mirror_the_equations_do_not_obey_is_refused():
-    # the rear wheelset's primary spring under a parameter of its own: front and rear may differ
-    elements = tuple(Spring("k_pz4", e.a, e.b) if isinstance(e, Spring) and e.b == "z_t4" else e
-                     for e in SIDE_VIEW_SIMPLE.elements)
+def _beam(rear_spring: str = "k") -> Network:
+    """A rigid beam bouncing and pitching on a spring at each end over two rails: symmetric front to rear unless
+    the rear spring has a parameter of its own."""
+    return Network(
+        coordinates=(Body("z_c", "m"), Body("th_c", "J"), Track("z_t1"), Track("z_t2")),
+        elements=(Spring("k", "z_c + l*th_c", "z_t1"), Spring(rear_spring, "z_c - l*th_c", "z_t2"),
+                  Damper("c", "z_c + l*th_c", "z_t1"), Damper("c", "z_c - l*th_c", "z_t2")),
+        outputs=(Output("zdd_front", "zdd_c + l*thdd_c"), Output("zdd_rear", "zdd_c - l*thdd_c")),
+        mirror=(Mirror("z_c", "z_c"), Mirror("th_c", "th_c", -1), Mirror("z_t1", "z_t2")))
+
+
+def test_a_mirror_is_carried_to_the_outputs_and_one_the_equations_do_not_obey_is_refused():
+    assert derive.state_space(_beam()).mirror["zdd_front"] == ("zdd_rear", 1)
     with pytest.raises(ValueError, match="not a symmetry"):
-        derive.state_space(dataclasses.replace(SIDE_VIEW_SIMPLE, elements=elements))
+        derive.state_space(_beam(rear_spring="k_rear"))
     with pytest.raises(ValueError, match="every coordinate"):
-        derive.state_space(dataclasses.replace(SIDE_VIEW_SIMPLE, mirror=SIDE_VIEW_SIMPLE.mirror[:-1]))
+        derive.state_space(dataclasses.replace(_beam(), mirror=_beam().mirror[:-1]))

@@ -66,23 +66,24 @@ def test_a_real_entry_point_leaves_the_users_threads_alone():
 
 
 def test_calls_from_several_python_threads_limit_once_and_restore_once(monkeypatch):
-    """The bookkeeping under concurrency, on a stand-in controller: whichever thread enters first sets the limit,
+    """The bookkeeping under concurrency, on a stand-in library: whichever thread enters first sets the limit,
     whichever leaves last restores it, and never twice (a second save would store the limited count as the
-    user's). What a thread other than the main one sees of the count is OpenBLAS's business, not tested here."""
+    user's). Which Python thread may change OpenBLAS's pool is threadpoolctl's business, not tested here."""
     from railsusp_nb.core import threads
 
     events = []
 
-    class Limiter:
-        def restore_original_limits(self):
-            events.append("restore")
+    class Library:
+        count = 4
 
-    class Controller:
-        def limit(self, limits):
-            events.append(("limit", limits))
-            return Limiter()
+        def get_num_threads(self):
+            return self.count
 
-    monkeypatch.setitem(threads._state, "blas", Controller())
+        def set_num_threads(self, count):
+            events.append(count)
+            self.count = count
+
+    monkeypatch.setitem(threads._state, "blas", [Library()])
     gate = threading.Barrier(4)
 
     @single_threaded
@@ -94,8 +95,22 @@ def test_calls_from_several_python_threads_limit_once_and_restore_once(monkeypat
         w.start()
     for w in workers:
         w.join(timeout=30)
-    assert events == [("limit", 1), "restore"]
-    assert threads._state["depth"] == 0 and threads._state["limiter"] is None
+    assert events == [1, 4]
+    assert threads._state["depth"] == 0 and threads._state["saved"] is None
+
+
+def test_a_library_already_on_one_thread_is_left_alone(monkeypatch):
+    from railsusp_nb.core import threads
+
+    class Library:
+        def get_num_threads(self):
+            return 1
+
+        def set_num_threads(self, count):
+            raise AssertionError("set although already on one thread")
+
+    monkeypatch.setitem(threads._state, "blas", [Library()])
+    assert single_threaded(lambda: "done")() == "done"
 
 
 def test_every_public_entry_point_with_linear_algebra_runs_single_threaded():

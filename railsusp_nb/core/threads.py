@@ -8,12 +8,13 @@ linear algebra runs under :func:`single_threaded`, which sets every loaded BLAS 
 OpenBLAS, or whatever BLAS they were built with) to one thread on entry and gives back the count it found on exit.
 A user's own large products in the same kernel, before or after a call, keep all their threads.
 
-An entry point calling another changes nothing more (the outermost call sets and restores). Calls from several
-Python threads at once are counted under a lock: the first to enter sets the limit, the last to leave restores it,
-once. BLAS thread counts are process-wide, so a user's BLAS call that runs in *another* Python thread while the
-package computes is single-threaded for that time too; and whether a count set from a thread other than the main one
-takes effect is the BLAS library's choice (NumPy's OpenBLAS does not always apply it), so the limit is certain only
-for calls from the main thread — where a notebook, its widgets' callbacks and a script run.
+An entry point calling another changes nothing more (the outermost call sets and restores), and a library already
+on one thread is not touched: the cost is a few calls into each library (about 10 µs, beside a design point's
+150 µs). Calls from several Python threads at once are counted under a lock: the first to enter sets the limit, the
+last to leave restores it, once. OpenBLAS's pool is process-wide, so a user's BLAS call that runs in *another*
+Python thread while the package computes is single-threaded for that time too; and threadpoolctl lets only one
+Python thread (the first to set a limit) control that pool, so the limit is certain for calls from that thread —
+the main one, where a notebook, its widgets' callbacks and a script run.
 """
 
 from __future__ import annotations
@@ -30,16 +31,25 @@ __all__ = ["single_threaded", "is_single_threaded"]
 F = TypeVar("F", bound=Callable)
 
 _lock = threading.Lock()
-_state: dict[str, object] = {"depth": 0, "limiter": None, "blas": None}
+_state: dict[str, object] = {"depth": 0, "saved": None, "blas": None}
+
+
+def _libraries() -> list:
+    """threadpoolctl's controller of each loaded BLAS library, found on first use (when NumPy and SciPy have
+    loaded theirs: scipy.linalg brings its own)."""
+    if _state["blas"] is None:
+        _state["blas"] = ThreadpoolController().select(user_api="blas").lib_controllers
+    return _state["blas"]
 
 
 def _enter() -> None:
     with _lock:
         if _state["depth"] == 0:
-            if _state["blas"] is None:
-                # found on first use, when NumPy and SciPy have loaded their BLAS (scipy.linalg loads its own)
-                _state["blas"] = ThreadpoolController().select(user_api="blas")
-            _state["limiter"] = _state["blas"].limit(limits=1)
+            saved = [(lib, lib.get_num_threads()) for lib in _libraries()]
+            for lib, count in saved:
+                if count != 1:
+                    lib.set_num_threads(1)
+            _state["saved"] = saved
         _state["depth"] += 1
 
 
@@ -47,8 +57,10 @@ def _leave() -> None:
     with _lock:
         _state["depth"] -= 1
         if _state["depth"] == 0:
-            _state["limiter"].restore_original_limits()
-            _state["limiter"] = None
+            for lib, count in _state["saved"]:
+                if count != 1:
+                    lib.set_num_threads(count)
+            _state["saved"] = None
 
 
 def single_threaded(function: F) -> F:

@@ -252,7 +252,7 @@ def _signed_image(vectors: sp.Matrix, reflected: sp.Matrix, names: tuple[str, ..
         column = reflected[:, k]
         pattern = [entry != 0 for entry in column]
         found = [(names[j], s) for j in range(len(names)) if [entry != 0 for entry in vectors[:, j]] == pattern
-                 for s in (1, -1) if all(sp.expand(entry) == 0 for entry in column - s * vectors[:, j])]
+                 for s in (1, -1) if all(sp.cancel(entry) == 0 for entry in column - s * vectors[:, j])]
         if not found:
             raise ValueError(f"network.mirror is not a symmetry of the network: {what} {name!r} has no image")
         image[name] = found[0]
@@ -294,8 +294,9 @@ def _mirror(network: Network, names: tuple[tuple[str, ...], ...], matrices: tupl
     track_image = {derivative_name(a): (derivative_name(b), sign) for a, (b, sign) in image.items()
                    if isinstance(coordinates[a], Track)}
     Pd = permutation(disturbances, track_image)
-    if any(sp.simplify(entry) != 0 for entry in Px * A * Px - A) or \
-            any(sp.simplify(entry) != 0 for entry in Px * G * Pd - G):
+    # the entries are rational functions of the parameters, for which cancel decides equality exactly
+    if any(sp.cancel(entry) != 0 for entry in Px * A * Px - A) or \
+            any(sp.cancel(entry) != 0 for entry in Px * G * Pd - G):
         raise ValueError("network.mirror is not a symmetry of the network: the reflected equations differ")
     input_image = _signed_image(B, Px * B, inputs, "input")
     Pu = permutation(inputs, input_image)
