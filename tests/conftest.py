@@ -13,6 +13,9 @@ matplotlib.use("Agg")
 # variable, so that the kernels started from it are plain.
 threadpool_limits(limits=1, user_api="blas")
 
+# scripts run by hand (or by a test in a subprocess), not test modules: --doctest-modules would import them
+collect_ignore = ["bad_input_campaign.py", "kernel_texts.py"]
+
 
 def pytest_collection_modifyitems(items):
     """The browser modules first (about a minute each, the longest scopes by far), so that two workers finish

@@ -48,7 +48,8 @@ def test_a_gradient_transition_has_physical_limits(kwargs, name):
 
 
 def test_a_modal_skyhook_on_a_quarter_car_names_both_parameters():
-    with pytest.raises(ValueError, match=r"controller = ModalSkyhook\(.*needs model to be a coach in side view"):
+    with pytest.raises(ValueError, match=r"controller = ModalSkyhook\(.*the model given has inputs \('f_act',\).*valid: "
+                                         r"a coach in side view"):
         rs.close_loop(rs.quarter_car(rs.MK3), rs.ModalSkyhook(3e4, 1e6))
     with pytest.raises(ValueError, match=r"controller = ModalSkyhook\("):
         rs.ride_quality(rs.MK3, rs.ModalSkyhook(3e4, 1e6), TRACK)
@@ -103,6 +104,18 @@ def test_stability_limit_names_what_was_wrong():
     from railsusp_nb.paper import MisSignedSkyhook
     with pytest.raises(rs.NotStableError, match=r"controller_of_gain\(0\) = .* is already unstable"):
         rs.stability_limit(rs.MK3, lambda c: MisSignedSkyhook(c + 1e5, fc=None))
+
+
+def test_a_gradient_run_must_last_until_the_ramp_is_over():
+    """At 150 m/s the ramp to a 1 % climb at 0.2 m/s^2 lasts 7.5 s: a 5 s run would report a peak the vehicle has
+    not reached yet."""
+    fast = rs.RandomTrack(2.5e-7, 150.0)
+    with pytest.raises(ValueError, match=r"horizon = 5.0 s ends before the vehicle has finished the gradient "
+                                         r"transition at 7.5 s .*valid range: 7.5 to 3600 s"):
+        rs.gradient_peak(rs.MK3, None, fast, horizon=5.0)
+    with pytest.raises(ValueError, match="horizon = 5.0 s ends before the vehicle"):
+        rs.sweep(rs.MK3, fast, c_sky=[0.0], fc=[0.1], horizon=5.0)
+    assert rs.gradient_peak(rs.MK3, None, fast, horizon=10.0) > 0.0
 
 
 def test_a_slow_coach_needs_a_horizon_that_reaches_its_rear_wheelset():

@@ -65,9 +65,9 @@ class ModalSkyhook:
         _checks.instance("plant", plant, LinearModel, "a side view, railsusp_nb.side_view(params)")
         if not isinstance(plant.params, CoachParams) or \
                 tuple(force for force, _ in actuator_stations(plant)) != ("f_act_front", "f_act_rear"):
-            raise ValueError(f"controller = {self!r} is a modal skyhook, which needs model to be a coach in side "
-                             "view with actuators f_act_front and f_act_rear (railsusp_nb.side_view(params)); the "
-                             f"model given has inputs {plant.inputs} and parameters {type(plant.params).__name__}")
+            raise ValueError(f"controller = {self!r} is a modal skyhook of a coach's bounce and pitch, but the model "
+                             f"given has inputs {plant.inputs} and {type(plant.params).__name__}; valid: a coach in "
+                             "side view with actuators f_act_front and f_act_rear, railsusp_nb.side_view(params)")
         # front <-> rear leaves the bounce and reverses the pitch: the laws' states keep or change sign, the lags
         # at the ends change places
         symmetric = (plant.mirror.get("zd_c") == ("zd_c", 1) and plant.mirror.get("thd_c") == ("thd_c", -1)

@@ -23,7 +23,7 @@ from .model import LinearModel, side_view
 from .response import Response, max_time_step, simulate
 from .stationary import stationary_rms
 from .threads import single_threaded
-from .track import RandomTrack, gradient_velocity
+from .track import RandomTrack, gradient_velocity, transition_horizon
 from .units import G_STANDARD
 from .wheelbase import delay_step, wheelset_delays
 
@@ -111,22 +111,17 @@ def gradient_entry(params: CoachParams, controller: Controller | None = None, tr
                    gradient: float = 0.01, accel_limit: float = 0.2, horizon: float = 30.0) -> Response:
     """The coach ``params`` under ``controller`` entering a gradient (:func:`railsusp_nb.gradient_velocity` from
     t = 0 at the leading wheelset, ``gradient``, ``accel_limit`` [m/s²]) at the speed of ``track`` [m/s], from rest,
-    for at least ``horizon`` [s] (1 s to 1 h): every wheelset meets the transition its delay later, so the front
-    bogie climbs first and the body pitches on the way. ``horizon`` must let the last wheelset finish the
-    transition, its delay plus the ramp time |gradient| V / accel_limit (a slow train reaches the gradient with its
-    rear bogie long after the front). Simulated exactly (:func:`railsusp_nb.simulate`) on the largest step of at
-    most 10 ms and a tenth of the fastest mode's period on which every delay is whole."""
+    for at least ``horizon`` [s]: every wheelset meets the transition its delay later, so the front bogie climbs
+    first and the body pitches on the way. ``horizon`` (up to 1 h) must let the last wheelset finish the transition,
+    its delay plus the ramp time |gradient| V / accel_limit (a slow train reaches the gradient with its rear bogie
+    long after the front: :func:`railsusp_nb.core.track.transition_horizon`). Simulated exactly
+    (:func:`railsusp_nb.simulate`) on the largest step of at most 10 ms and a tenth of the fastest mode's period on
+    which every delay is whole."""
     __tracebackhide__ = True
     _checks.instance("track", track, RandomTrack, "a RandomTrack (its speed is the speed on the gradient)")
-    horizon = _checks.within("horizon", horizon, 1.0, 3600.0, "s")
     system = _system(params, controller)
-    gradient = _checks.non_zero("gradient", gradient, 0.1)
-    accel_limit = _checks.positive("accel_limit", accel_limit, "m/s^2")
-    needed = float(wheelset_delays(system, track.speed).max()) + abs(gradient) * track.speed / accel_limit
-    if horizon < needed:
-        raise ValueError(f"horizon = {horizon!r} s ends before the rear wheelset has finished the gradient "
-                         f"transition at {needed:.3g} s (speed {track.speed:g} m/s); valid range: {needed:.3g} to "
-                         "3600 s")
+    horizon = transition_horizon(horizon, gradient, track.speed, accel_limit,
+                                 float(wheelset_delays(system, track.speed).max()))
     dt = delay_step(system, track.speed, min(0.01, max_time_step(system)))
     t = dt * np.arange(math.ceil(horizon / dt - 1e-9) + 1)
     zd_t = gradient_velocity(t, gradient=gradient, speed=track.speed, accel_limit=accel_limit, start=0.0)

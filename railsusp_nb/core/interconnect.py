@@ -191,10 +191,11 @@ def series(first: LinearModel, second: LinearModel) -> LinearModel:
     first, second = _system("first", first), _system("second", second)
     if not set(second.inputs) & set(first.outputs):
         raise ValueError(f"second's inputs {second.inputs} are not outputs of first {first.outputs}: nothing to "
-                         "connect")
+                         "connect; valid: a second block that measures outputs of first")
     if set(first.inputs) & set(second.outputs):
         raise ValueError(f"second's outputs {set(first.inputs) & set(second.outputs)} would drive first's inputs: "
-                         "that is a feedback loop (railsusp_nb.core.interconnect.feedback)")
+                         "that is a feedback loop; valid: a second block that drives none of first's inputs (close "
+                         "a loop with railsusp_nb.feedback)")
     return _interconnect((first, second), ("first", "second"))
 
 

@@ -105,8 +105,8 @@ class LinearModel:
                 raise ValueError(f"{name} = {value!r} holds a name twice; names must be unique")
         n, m, p, q = len(self.states), len(self.inputs), len(self.disturbances), len(self.outputs)
         if len(self.roles) != n or len(self.owners) != n:
-            raise ValueError(f"roles and owners need one entry per state ({n}); got {len(self.roles)} and "
-                             f"{len(self.owners)}")
+            raise ValueError(f"roles has {len(self.roles)} entries and owners {len(self.owners)}; valid: one per "
+                             f"state, {n} (states = {self.states!r:.100})")
         bad = [r for r in self.roles if r not in ROLES]
         if bad:
             raise ValueError(f"roles holds {bad[0]!r}; valid roles: {ROLES}")

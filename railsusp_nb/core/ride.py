@@ -30,7 +30,7 @@ from .params import VehicleParams
 from .response import max_time_step, simulate
 from .stationary import NotStableError, balanced_schur, lyapunov_variances, stable, stationary_rms, track_relative
 from .threads import single_threaded
-from .track import RandomTrack, gradient_velocity, time_grid
+from .track import RandomTrack, gradient_velocity, time_grid, transition_horizon
 from .units import RmsDisplay
 
 __all__ = ["RideQuality", "ride_quality", "gradient_peak", "SkyhookDesign", "skyhook_design"]
@@ -160,7 +160,8 @@ def gradient_peak(params: VehicleParams | CoachParams, controller: Controller | 
                   track: RandomTrack = RandomTrack(), gradient: float = 0.01, accel_limit: float = 0.2,
                   horizon: float = 30.0) -> float:
     """Largest |z_v − z_b| [m] on the gradient transition (:func:`railsusp_nb.gradient_velocity` from t = 0 at the
-    speed of ``track`` [m/s], ``gradient``, ``accel_limit`` [m/s²]), simulated for ``horizon`` [s] from rest on
+    speed of ``track`` [m/s], ``gradient``, ``accel_limit`` [m/s²]), simulated for ``horizon`` [s] (long enough for
+    the ramp to end: :func:`railsusp_nb.core.track.transition_horizon`) from rest on
     :func:`gradient_grid` — the figure :func:`railsusp_nb.sweep` reports as ``gradient_peak``, on the same grid, so
     that the two agree to round-off. Takes any controller. For a whole coach (:class:`railsusp_nb.CoachParams`) the
     larger of its two ends' secondary deflections on the entry, which reaches the front bogie first
@@ -173,7 +174,7 @@ def gradient_peak(params: VehicleParams | CoachParams, controller: Controller | 
         return float(max(np.abs(entry["defl_front"]).max(), np.abs(entry["defl_rear"]).max()))
     _checks.instance("params", params, VehicleParams, "a VehicleParams, e.g. railsusp_nb.MK3")
     _checks.instance("track", track, RandomTrack, "a RandomTrack (its speed is the speed on the gradient)")
-    horizon = _checks.within("horizon", horizon, 1.0, 3600.0, "s")
+    horizon = transition_horizon(horizon, gradient, track.speed, accel_limit)
     plant = quarter_car(params)
     system = plant if controller is None else close_loop(plant, controller)
     t = gradient_grid(system, horizon)

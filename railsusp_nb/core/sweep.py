@@ -34,7 +34,7 @@ from .ride import RIDE_OUTPUTS, gradient_peak, ride_quality, skyhook_design
 from .stationary import NotStableError, checked_variances, lyapunov_variances, track_relative
 from .stationary import stable as is_stable
 from .threads import single_threaded
-from .track import RandomTrack, gradient_velocity, time_grid
+from .track import RandomTrack, gradient_velocity, time_grid, transition_horizon
 from .units import GradientDisplay, RmsDisplay
 
 __all__ = ["SweepResult", "sweep", "sweep_points"]
@@ -143,7 +143,7 @@ def sweep(params: VehicleParams, track: RandomTrack, c_sky: object, fc: object =
                          "cut-offs over several sweeps and railsusp_nb.join_cutoffs them)")
     gradient = _checks.non_zero("gradient", gradient, 0.1)
     accel_limit = _checks.positive("accel_limit", accel_limit, "m/s^2")
-    horizon = _checks.within("horizon", horizon, 1.0, 3600.0, "s")
+    horizon = transition_horizon(horizon, gradient, track.speed, accel_limit)
     designs = [skyhook_design(params, f, zeta, actuator_hz) for f in cutoffs]
     # every design point, c-major: (c_0, f_0), (c_0, f_1), ...
     c = np.repeat(gains, len(cutoffs))
@@ -285,7 +285,7 @@ def sweep_points(params: VehicleParams, track: RandomTrack, c_sky: object, fc: o
         weighting = _weighting_name(weighting)
     gradient = _checks.non_zero("gradient", gradient, 0.1)
     accel_limit = _checks.positive("accel_limit", accel_limit, "m/s^2")
-    horizon = _checks.within("horizon", horizon, 1.0, 3600.0, "s")
+    horizon = transition_horizon(horizon, gradient, track.speed, accel_limit)
     rows = []
     for c in gains:
         for f in cutoffs:

@@ -12,7 +12,8 @@ import numpy as np
 
 from . import _checks
 
-__all__ = ["step_velocity", "gradient_velocity", "RandomTrack", "time_grid", "MAX_SPEED", "MAX_SAMPLES"]
+__all__ = ["step_velocity", "gradient_velocity", "transition_horizon", "RandomTrack", "time_grid", "MAX_SPEED",
+           "MAX_SAMPLES"]
 
 #: The highest vehicle speed of the track model [m/s] (540 km/h: beyond any wheel-on-rail train).
 MAX_SPEED = 150.0
@@ -98,6 +99,24 @@ def gradient_velocity(t: np.ndarray, gradient: float = 0.01, speed: float = 31.0
         raise ValueError(f"start = {start!r} s is off the time grid; valid range: {t[0]:g} to {t[-1]:g} s (t)")
     climb = gradient * speed
     return math.copysign(1.0, climb) * np.clip(accel_limit * (t - start), 0.0, abs(climb))
+
+
+def transition_horizon(horizon: object, gradient: object, speed: float, accel_limit: object, delay: float = 0.0
+                       ) -> float:
+    """``horizon`` [s] of a run onto the gradient transition (:func:`gradient_velocity` from t = 0), checked: 1 s to
+    1 h, and long enough for the transition to be over at the last wheelset, ``delay`` [s] behind the first — its
+    ramp lasts |gradient| · speed / accel_limit. A run that ends on the ramp reports a peak the vehicle has not
+    reached yet."""
+    __tracebackhide__ = True
+    horizon = _checks.within("horizon", horizon, 1.0, 3600.0, "s")
+    gradient = _checks.non_zero("gradient", gradient, 0.1)
+    accel_limit = _checks.positive("accel_limit", accel_limit, "m/s^2")
+    needed = delay + abs(gradient) * speed / accel_limit
+    if horizon < needed:
+        where = "the rear wheelset has" if delay > 0.0 else "the vehicle has"
+        raise ValueError(f"horizon = {horizon!r} s ends before {where} finished the gradient transition at "
+                         f"{needed:.3g} s (speed {speed:g} m/s); valid range: {max(needed, 1.0):.3g} to 3600 s")
+    return horizon
 
 
 @dataclass(frozen=True)

@@ -91,9 +91,10 @@ def delay_step(system: LinearModel, speed: float, max_dt: float) -> float:
     micro = (x.max() - x) * 1e6
     spacing = np.rint(micro).astype(np.int64)
     if np.abs(micro - spacing).max() > 1e-3:
-        raise ValueError(f"system's wheelset spacings {(x.max() - x).tolist()} m (from its positions) are not whole "
-                         "micrometres, so no time step divides every delay exactly; valid: positions in whole "
-                         "micrometres (or simulate on a grid of your own whose step divides every delay)")
+        raise ValueError(f"system's wheelset spacings {(x.max() - x).tolist()} m (from its positions: a coach's l "
+                         "and a) are not whole micrometres, so no time step divides every delay exactly; valid: "
+                         "positions in whole micrometres (or simulate on a grid of your own whose step divides every "
+                         "delay)")
     unit = math.gcd(*spacing.tolist()) * 1e-6 or math.inf       # one wheelset (or all at one x): no constraint
     ds = unit / math.ceil(unit / (speed * max_dt)) if math.isfinite(unit) else speed * max_dt
     return ds / speed
