@@ -115,7 +115,8 @@ from .units import G_STANDARD
 
 __all__ = ["Weighting", "WEIGHTINGS", "ISO_2631_1_TABLE_3", "ISO_8041_AT_100_RAD_S", "weighting_gain",
            "weighting_filter", "weighted_system", "weighted_rms", "sperling_gain", "sperling_index",
-           "sperling_index_from_psd", "CHOSEN_HOLD", "weight_signal", "ComfortSeries", "comfort_series"]
+           "sperling_index_from_psd", "CHOSEN_HOLD", "weight_signal", "ComfortSeries", "comfort_series",
+           "acceleration_output", "check_blocks"]
 
 _SQRT_HALF = 1.0 / math.sqrt(2.0)
 #: Where the upward step is 1: "low" frequency (EN 12299, BS 6841) or "high" (ISO 2631, ISO 8041).
@@ -246,7 +247,7 @@ def _name(weighting: object) -> str:
     return _checks.choice("weighting", weighting, _NAMES, "weighting")
 
 
-def _acceleration(name: str, output: str, outputs: Sequence[str]) -> str:
+def acceleration_output(name: str, output: str, outputs: Sequence[str]) -> str:
     """``output`` if it names a linear acceleration [m/s²] (``zdd_<point>``, or a signal derived from one such as
     ``zdd_v_Wb``), else ``ValueError`` naming the parameter ``name`` and the accelerations among ``outputs``: the
     weightings are defined on accelerations, and a deflection or velocity weighted as one gives a number that means
@@ -376,7 +377,7 @@ def weighted_system(system: LinearModel, weighting: str = "Wb", output: str = "z
     name = _name(weighting)
     _checks.instance("output", output, str, f"the name of an acceleration output, one of {system.outputs}")
     system.output_index(output)
-    _acceleration("output", output, system.outputs)
+    acceleration_output("output", output, system.outputs)
     if f"{output}_{name}" in system.outputs:
         raise ValueError(f"system already has the output {output}_{name!s} (output = {output!r} weighted by "
                          f"weighting = {name!r}); valid: a system without it — weight each output once")
@@ -472,7 +473,7 @@ def _samples(name: str, seconds: object, fs: float, minimum: int) -> int:
     return n
 
 
-def _check_blocks(n: int, fs: float, steps: int, start: int, window: object, settle: object) -> None:
+def check_blocks(n: int, fs: float, steps: int, start: int, window: object, settle: object) -> None:
     """``ValueError`` unless ``n`` samples at ``fs`` [Hz] hold one block of ``steps`` samples (``window`` [s]) after
     ``start`` samples (``settle`` [s]), naming the parameter to change and its valid range for this record."""
     __tracebackhide__ = True
@@ -546,13 +547,13 @@ def comfort_series(acc: Response | object, t: object = None, weighting: str = "W
             raise ValueError("give either a Response or an acceleration array with its t or fs, not both")
         _checks.instance("output", output, str, "the name of an acceleration output of the response, e.g. 'zdd_v'")
         samples = acc[output]
-        _acceleration("output", output, tuple(acc.y))
+        acceleration_output("output", output, tuple(acc.y))
         t, acc = acc.t, samples
     weighted = weight_signal(acc, t, weighting, fs=fs)
     rate = sample_rate(fs, t)
     steps = _samples("window", window, rate, minimum=1)
     start = _samples("settle", settle, rate, minimum=0)
-    _check_blocks(weighted.size, rate, steps, start, window, settle)
+    check_blocks(weighted.size, rate, steps, start, window, settle)
     count = (weighted.size - start) // steps
     blocks = weighted[start: start + count * steps].reshape(count, steps)
     t0 = 0.0 if t is None else float(np.asarray(t, dtype=float)[0])

@@ -53,7 +53,7 @@ from .control import Controller, close_loop
 from .interconnect import interconnect, rename
 from .lq import evaluate
 from .model import LinearModel, quarter_car
-from .optimal import (_Q_RANGE, STATE_SIGNALS, _arguments, _check_deflection, _deflection_range, h2_bound,
+from .optimal import (Q_RANGE, STATE_SIGNALS, _arguments, check_deflection, deflection_range, h2_bound,
                       h2_problem)
 from .params import VehicleParams
 from .response import Response, simulate, uniform_step, zoh_filter
@@ -64,7 +64,7 @@ from .track import RandomTrack
 from .units import G_STANDARD, RmsDisplay
 
 __all__ = ["SensorNoise", "LQG", "lqg_at_deflection", "with_sensor_noise", "noisy_rms", "noisy_ride_quality",
-           "simulate_with_noise", "NoiseSweep", "noise_sweep", "MEASURES"]
+           "simulate_with_noise", "NoiseSweep", "noise_sweep", "MEASURES", "RECOVERY_MAX"]
 
 #: What the LQG controller measures: body acceleration [m/s²] and secondary deflection z_v − z_b [m].
 MEASURES = ("zdd_v", "defl")
@@ -83,7 +83,7 @@ _DENSITIES = {
 }
 #: The largest fictitious actuator-noise intensity [N²·s] of loop-transfer recovery: the Kalman gains then reach
 #: ~1e9, and at 1e14 the loop at the loose end of q can no longer be certified stable.
-_RECOVERY_MAX = 1e12
+RECOVERY_MAX = 1e12
 
 
 @dataclass(frozen=True)
@@ -157,7 +157,7 @@ class LQG:
     gain) are over the track-relative state :data:`railsusp_nb.core.optimal.STATE_SIGNALS`.
 
     Valid ranges: ``q`` 1e−12 … 1e8 s⁻⁴, the multipliers over which the bound's Riccati solution is reliable
-    (:data:`railsusp_nb.core.optimal._Q_RANGE`: follow frequencies q^{1/4} of 1e−3 to 1e2 rad/s; outside, the
+    (:data:`railsusp_nb.core.optimal.Q_RANGE`: follow frequencies q^{1/4} of 1e−3 to 1e2 rad/s; outside, the
     solution loses its accuracy and fails a few decades further on); ``recovery`` 0 … 1e12 N²·s (beyond it the
     Kalman gains exceed ~1e9 and the loop can no longer be certified stable). Both gains are computed on
     construction: a filter the Riccati solver cannot produce raises ``ValueError`` naming ``noise`` and
@@ -173,13 +173,13 @@ class LQG:
         __tracebackhide__ = True
         _arguments(self.params, self.track, None)
         q = _checks.positive("q", self.q, "1/s^4")
-        if not _Q_RANGE[0] <= q <= _Q_RANGE[1]:
-            raise ValueError(f"q = {self.q!r} 1/s^4 is out of range; valid range: {_Q_RANGE[0]:g} to {_Q_RANGE[1]:g} "
+        if not Q_RANGE[0] <= q <= Q_RANGE[1]:
+            raise ValueError(f"q = {self.q!r} 1/s^4 is out of range; valid range: {Q_RANGE[0]:g} to {Q_RANGE[1]:g} "
                              "1/s^4, the multipliers over which the bound's Riccati solution is reliable (follow "
                              "frequencies q^(1/4) of 1e-3 to 1e2 rad/s)")
         object.__setattr__(self, "q", q)
         _checks.instance("noise", self.noise, SensorNoise, "a SensorNoise, e.g. railsusp_nb.SensorNoise()")
-        object.__setattr__(self, "recovery", _checks.within("recovery", self.recovery, 0.0, _RECOVERY_MAX, "N^2*s"))
+        object.__setattr__(self, "recovery", _checks.within("recovery", self.recovery, 0.0, RECOVERY_MAX, "N^2*s"))
         try:
             self._gains
         except (ValueError, linalg.LinAlgError) as error:
@@ -361,9 +361,9 @@ def lqg_at_deflection(params: VehicleParams, track: RandomTrack, defl_rms: float
     _arguments(params, track, None)
     target = _checks.positive("defl_rms", defl_rms, "m")
     _checks.instance("noise", noise, SensorNoise, "a SensorNoise, e.g. railsusp_nb.SensorNoise()")
-    recovery = _checks.within("recovery", recovery, 0.0, _RECOVERY_MAX, "N^2*s")
-    _check_deflection(params, track, target)
-    _, loosest, q_low, q_high = _deflection_range(params, track)       # the reliable part of _Q_RANGE
+    recovery = _checks.within("recovery", recovery, 0.0, RECOVERY_MAX, "N^2*s")
+    check_deflection(params, track, target)
+    _, loosest, q_low, q_high = deflection_range(params, track)       # the reliable part of Q_RANGE
     lo_q, hi_q = math.log(q_low), math.log(q_high)
 
     def q_at(log_q: float) -> float:
@@ -432,7 +432,7 @@ def noise_sweep(params: VehicleParams, track: RandomTrack, defl_rms: float, fact
     _arguments(params, track, None)
     target = _checks.positive("defl_rms", defl_rms, "m")
     _checks.instance("noise", noise, SensorNoise, "a SensorNoise, e.g. railsusp_nb.SensorNoise()")
-    _check_deflection(params, track, target)
+    check_deflection(params, track, target)
     f = _checks.array("factors", factors, minimum=0.0, strict=True)
     low, high = noise.factor_range()
     outside = f[(f < low) | (f > high)]

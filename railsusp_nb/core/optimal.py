@@ -65,7 +65,7 @@ from .track import RandomTrack
 from .units import RmsDisplay
 
 __all__ = ["STATE_SIGNALS", "StateFeedback", "Bound", "h2_bound", "least_deflection", "gradient_bound",
-           "gradient_settled", "h2_problem"]
+           "gradient_settled", "h2_problem", "Q_RANGE", "deflection_range", "check_deflection"]
 
 #: The quarter car's track-relative state as the controller sees it: body relative to the rail [m], body velocity
 #: [m/s], air-spring mid-point relative to the rail [m], bogie relative to the rail [m], bogie velocity [m/s]. All
@@ -83,7 +83,7 @@ _INTEGRAL = "defl_int"
 #: equal covariances (scatter 3e−8 at q = 1e10, 1e−6 at 1e12) and the Schur solution stops stabilising near 1e14;
 #: looser, the Hamiltonian's slow eigenvalues ±q^{1/4}(1 ± j)/√2 merge at the origin and its stable subspace is lost
 #: near 1e−15.
-_Q_RANGE = (1e-12, 1e8)
+Q_RANGE = (1e-12, 1e8)
 #: The multiplier r' [s⁴] on E[(f/m_b)²], the force per unit body mass, in the least-deflection problem: the same
 #: span of bandwidths, (r')^{−1/4} from 1e2 down to 1e−3 rad/s; its tight end gives the deflection of the bound's
 #: tight end (1.92e−5 m for MK III) and its loose end a force of 1e−10 N, where the least deflection is the
@@ -99,7 +99,7 @@ _SIGMAS = 3.0
 _QI_RANGE = (1e-6, 1e12)
 _QI_SCAN = tuple(10.0 ** e for e in range(-6, 13, 2))
 #: The reliable range of each multiplier that has one independent of the vehicle's mass.
-_RELIABLE = {"defl": _Q_RANGE, _INTEGRAL: _QI_RANGE}
+_RELIABLE = {"defl": Q_RANGE, _INTEGRAL: _QI_RANGE}
 #: Parameter names of the budgets, for messages.
 _PARAMETERS = {"defl": "defl_rms", "force": "force_rms", _INTEGRAL: "defl_integral_rms"}
 
@@ -288,10 +288,10 @@ def h2_problem(params: VehicleParams, track: RandomTrack, weighting: str | None,
 def _start(problem: LQProblem, budgets: dict[str, float]) -> np.ndarray:
     """Starting multipliers from the double-integrator picture (module docstring): a body that follows a random-walk
     track through ω²/(s² + √2 ω s + ω²), ω = q^{1/4}, has E[defl²] ≈ (3√2/4) W q^{−1/4} and E[z̈²] ≈ (√2/4) W q^{3/4};
-    the other multipliers make their term comparable to that. q is kept inside :data:`_Q_RANGE` (the picture
+    the other multipliers make their term comparable to that. q is kept inside :data:`Q_RANGE` (the picture
     overestimates q by orders of magnitude for tight budgets, where the bogie's motion dominates the deflection)."""
     W = problem.W
-    q = min(max((0.75 * math.sqrt(2.0) * W / budgets["defl"]) ** 4, _Q_RANGE[0]), _Q_RANGE[1])
+    q = min(max((0.75 * math.sqrt(2.0) * W / budgets["defl"]) ** 4, Q_RANGE[0]), Q_RANGE[1])
     acc2 = 0.25 * math.sqrt(2.0) * W * q ** 0.75
     start = {"defl": q, "force": acc2 / budgets.get("force", 1.0),
              _INTEGRAL: q * budgets["defl"] / budgets.get(_INTEGRAL, 1.0)}
@@ -302,7 +302,7 @@ def _reliable(problem: LQProblem, k: int, lam: float) -> bool:
     """Whether the solution at multiplier ``lam`` on constraint ``k`` (the others 0) is reliable: it exists, its mean
     squares are positive, and the central difference of log E[s_k²] over log λ ± 1e−3 matches the exact slope
     λ H_kk / E[s_k²] to 1e−4 of it — round-off scatter of the mean square above about 5e−8 breaks that (for MK III
-    the mismatch is 5e−8 of the slope at the loose end of :data:`_Q_RANGE`, 2e−6 at its tight end, 4e−5 at q = 1e10
+    the mismatch is 5e−8 of the slope at the loose end of :data:`Q_RANGE`, 2e−6 at its tight end, 4e−5 at q = 1e10
     and 7e−4 at 1e12)."""
     h = 1e-3
     weights = np.zeros(len(problem.constraints))
@@ -335,7 +335,7 @@ def _reliable_range(problem: LQProblem, k: int, bounds: tuple[float, float]) -> 
 
 def _bounds(problem: LQProblem, name: str, q_range: tuple[float, float]) -> tuple[float, float]:
     """The range searched for the multiplier of budget ``name`` when it binds alone: ``q_range`` for the deflection
-    (the reliable part of :data:`_Q_RANGE`, :func:`_deflection_range`); for the force, r·m_b² over the span of
+    (the reliable part of :data:`Q_RANGE`, :func:`deflection_range`); for the force, r·m_b² over the span of
     :data:`_R_RANGE` (the force per unit body mass weighs against the acceleration); :data:`_QI_RANGE` for the
     integral."""
     if name == "defl":
@@ -354,23 +354,23 @@ def _no_reliable_range(params: VehicleParams, what: str, bounds: tuple[float, fl
 
 
 @functools.lru_cache(maxsize=64)
-def _deflection_range(params: VehicleParams, track: RandomTrack) -> tuple[float, float, float, float]:
-    """The r.m.s. deflections [m] of the unweighted bound at the ends of the reliable part of :data:`_Q_RANGE`
+def deflection_range(params: VehicleParams, track: RandomTrack) -> tuple[float, float, float, float]:
+    """The r.m.s. deflections [m] of the unweighted bound at the ends of the reliable part of :data:`Q_RANGE`
     (the tightest and the loosest deflection budget it is computed for), then those ends q [s⁻⁴]."""
     problem = h2_problem(params, track, None, False, False)
-    ends = _reliable_range(problem, 0, _Q_RANGE)
+    ends = _reliable_range(problem, 0, Q_RANGE)
     if ends is None:
-        raise _no_reliable_range(params, "q", _Q_RANGE, "1/s^4")
+        raise _no_reliable_range(params, "q", Q_RANGE, "1/s^4")
     tight, loose = (math.sqrt(float(evaluate(problem, np.array([q])).mean_square[1])) for q in ends[::-1])
     return tight, loose, ends[0], ends[1]
 
 
-def _check_deflection(params: VehicleParams, track: RandomTrack, defl_rms: float, slack: bool = False) -> None:
-    """``ValueError`` naming ``defl_rms`` unless it lies in the bound's range (:func:`_deflection_range`); with
+def check_deflection(params: VehicleParams, track: RandomTrack, defl_rms: float, slack: bool = False) -> None:
+    """``ValueError`` naming ``defl_rms`` unless it lies in the bound's range (:func:`deflection_range`); with
     ``slack`` (other budgets given, which may bind instead) a budget looser than the range passes, and
     :func:`_bound` refuses it if it binds after all."""
     __tracebackhide__ = True
-    tight, loose, q_low, q_high = _deflection_range(params, track)
+    tight, loose, q_low, q_high = deflection_range(params, track)
     if not tight <= defl_rms <= loose and not (slack and defl_rms > loose):
         if defl_rms > loose:
             why = (f" A looser budget means excursions beyond {_SIGMAS * loose:.3g} m at {_SIGMAS:g} standard "
@@ -540,7 +540,7 @@ def _bound(params: VehicleParams, track: RandomTrack, budgets_rms: dict[str, flo
     __tracebackhide__ = True
     problem = h2_problem(params, track, weighting, _INTEGRAL in budgets_rms, "force" in budgets_rms)
     budgets = {name: value * value for name, value in budgets_rms.items()}
-    _, loose, *q_range = _deflection_range(params, track)
+    _, loose, *q_range = deflection_range(params, track)
     if budgets_rms["defl"] > loose:
         # a deflection budget beyond the range is accepted beside other budgets only if they bind instead
         try:
@@ -548,7 +548,7 @@ def _bound(params: VehicleParams, track: RandomTrack, budgets_rms: dict[str, flo
         except ValueError:
             ev = None
         if ev is None or ev.mean_square[1] > budgets["defl"]:
-            _check_deflection(params, track, budgets_rms["defl"])
+            check_deflection(params, track, budgets_rms["defl"])
     else:
         ev, active = _solve(problem, params, tuple(q_range), budgets, start)
     achieved = dict(zip((s.name for s in problem.constraints), ev.mean_square[1:1 + len(budgets)].tolist()))
@@ -582,7 +582,7 @@ def _budgets(params: VehicleParams, track: RandomTrack, defl_rms: object, force_
                          "on the force directly (the filter is strictly proper), so without a force budget the "
                          "problem is singular and its infimum needs unbounded force; valid: a force budget finite "
                          "and > 0 N")
-    _check_deflection(params, track, budgets["defl"], slack=integral or len(budgets) > 1)
+    check_deflection(params, track, budgets["defl"], slack=integral or len(budgets) > 1)
     return budgets
 
 
@@ -594,7 +594,7 @@ def h2_bound(params: VehicleParams, track: RandomTrack, defl_rms: float, force_r
     <= ``force_rms`` [N] if given, and r.m.s. deflection integral <= ``defl_integral_rms`` [m·s] if given.
     ``weighting`` (None, "Wb", …) optimises the frequency-weighted acceleration instead; it needs ``force_rms``.
 
-    ``defl_rms`` must lie between the bound's deflections at q = 1e8 and 1e−12 s⁻⁴ (:data:`_Q_RANGE`, where the
+    ``defl_rms`` must lie between the bound's deflections at q = 1e8 and 1e−12 s⁻⁴ (:data:`Q_RANGE`, where the
     Riccati solution is reliable; for a vehicle where an end is not, that end moves inwards by decades until it is,
     :func:`_reliable_range`; for MK III on the default track 19 µm to 0.40 m, a loose end far beyond any
     secondary suspension's travel, so a larger value is refused as a unit slip — unless another budget binds

@@ -53,7 +53,7 @@ from types import MappingProxyType
 import numpy as np
 
 from . import _checks
-from .comfort import ComfortSeries, _check_blocks, _samples, _wz, comfort_series, weight_signal
+from .comfort import ComfortSeries, _samples, _wz, check_blocks, comfort_series, weight_signal
 from .recording import AXES, Recording
 from .sample_rate import evaluated_band, sample_rate
 from .threads import single_threaded
@@ -261,7 +261,7 @@ def comfort_report(recording: Recording, settle: float = 0.0, method: str = "lin
         raise ValueError(f"recording holds {n} samples ({n / rate:.6g} s at fs = {rate:.6g} Hz), shorter than one "
                          f"window of EN 12299's {WINDOW_S:g} s; valid: a recording of at least {steps} samples "
                          f"({WINDOW_S:g} s) after settle")
-    _check_blocks(n, rate, steps, start, WINDOW_S, settle)
+    check_blocks(n, rate, steps, start, WINDOW_S, settle)
     series = {axis: comfort_series(recording.acc[axis], t, EN12299_WEIGHTING[axis], WINDOW_S, settle=settle)
               for axis in recording.axes}
     sperling = {axis: sperling_index_sampled(recording.acc[axis], t, axis, settle)

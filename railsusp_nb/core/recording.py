@@ -51,7 +51,7 @@ from types import MappingProxyType
 import numpy as np
 
 from . import _checks
-from .comfort import _acceleration
+from .comfort import acceleration_output
 from .response import Response, uniform_step
 from .units import G_STANDARD
 
@@ -466,7 +466,7 @@ def recording_from_response(response: Response, output: str = "zdd_v", every: in
     _checks.instance("response", response, Response, "a Response, e.g. from railsusp_nb.simulate")
     _checks.instance("output", output, str, "the name of an acceleration output of the response, e.g. 'zdd_v'")
     samples = response[output]
-    _acceleration("output", output, tuple(response.y))
+    acceleration_output("output", output, tuple(response.y))
     every = _checks.integer("every", every, minimum=1)
     axis = _checks.choice("axis", axis, AXES, "vehicle axis")
     if source is not None:

@@ -26,7 +26,7 @@ from scipy import optimize
 
 from . import _checks
 from .control import Controller
-from .estimation import _RECOVERY_MAX, SensorNoise, lqg_at_deflection, noisy_ride_quality
+from .estimation import RECOVERY_MAX, SensorNoise, lqg_at_deflection, noisy_ride_quality
 from .interconnect import interconnect, rename
 from .model import LinearModel, quarter_car
 from .params import RANGES, VehicleParams
@@ -260,9 +260,9 @@ def recovery_sweep(params: VehicleParams, track: RandomTrack, defl_rms: float, r
     model = quarter_car(params)
     _checks.instance("noise", noise, SensorNoise, "a SensorNoise, e.g. railsusp_nb.SensorNoise()")
     values = _checks.array("recoveries", recoveries, minimum=0.0, unit="N^2*s")
-    if values.max() > _RECOVERY_MAX:
+    if values.max() > RECOVERY_MAX:
         raise ValueError(f"recoveries holds {float(values.max())!r}, out of range; valid range: 0 to "
-                         f"{_RECOVERY_MAX:g} N^2*s (railsusp_nb.LQG's recovery)")
+                         f"{RECOVERY_MAX:g} N^2*s (railsusp_nb.LQG's recovery)")
     rows = []
     for recovery in values:
         controller = lqg_at_deflection(params, track, defl_rms, noise, float(recovery))
