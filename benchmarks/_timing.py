@@ -20,13 +20,13 @@ def median_seconds(call: Callable[[], object], repeats: int, warmup: int = 1) ->
 
 
 def output_product_seconds(states: int, outputs: int, inputs: int, samples: int) -> float:
-    """Median time [s] of the blocked recursion's output product alone (:mod:`railsusp_nb.core.blocked`) on random
+    """Median time [s] of the blocked recursion's output product alone (:mod:`railsusp_nb.core.systems.blocked`) on random
     arrays of its sizes: every block's starting state and input windows (one window of L samples per input) times
     the matrix of every output at every sample of a block; one BLAS thread, as the package runs it."""
     import numpy as np
     from threadpoolctl import threadpool_limits
 
-    from railsusp_nb.core.blocked import BLOCK
+    from railsusp_nb.core.systems.blocked import BLOCK
 
     rng = np.random.default_rng(0)
     blocks = -(-samples // BLOCK)

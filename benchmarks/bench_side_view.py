@@ -6,7 +6,7 @@ Targets (issue 14): one side-view design point (all r.m.s. with exact delays) <=
 
 Baselines:
 * design point: the same r.m.s. values by the frequency-domain quadrature of the spectrum (the independent method of
-  railsusp_nb.core.delayed_spectrum, the exact alternative to the closed form);
+  railsusp_nb.core.random.delayed_spectrum, the exact alternative to the closed form);
 * panel: the same numbers and figure computed and re-plotted from scratch with pyplot, saved as PNG;
 * simulate: scipy.signal.lsim(interp=False) on the closed loop with each wheelset's delayed input built by hand.
 
@@ -29,9 +29,9 @@ from scipy import signal
 
 import railsusp_nb as rs
 from _timing import baseline_seconds, median_seconds, output_product_seconds, threads_row
-from railsusp_nb.core.delayed_spectrum import spectral_variances
-from railsusp_nb.core.stationary import delayed_relative
-from railsusp_nb.core.wheelbase import wheelset_delays, whole_sample_shifts
+from railsusp_nb.core.random import spectral_variances
+from railsusp_nb.core.random import delayed_relative
+from railsusp_nb.core.systems import wheelset_delays, whole_sample_shifts
 from railsusp_nb.present.coach_widgets import CoachPanel
 
 TRACK = rs.RandomTrack(2.5e-7, 31.0)

@@ -1,9 +1,9 @@
 """weight_signal (quintic spline, no lag) vs its former method, the exact zero-order hold
-(railsusp_nb.core.response.zoh_filter, the engine of simulate), on 600 s of a seeded signal at 1 kHz (the only rate
+(railsusp_nb.core.systems.response.zoh_filter, the engine of simulate), on 600 s of a seeded signal at 1 kHz (the only rate
 the former method accepted), W_b, in one process; and weight_signal alone at the recording rates.
 
 Run: .venv/bin/python benchmarks/bench_weighting.py   (prints both medians and the ratio)
-Both run the analog filter's exact recursion in blocks of samples as matrix products (railsusp_nb.core.blocked); the
+Both run the analog filter's exact recursion in blocks of samples as matrix products (railsusp_nb.core.systems.blocked); the
 spline reads six taps of its B-spline coefficients per step (six input windows) after the spline prefilter, the
 zero-order hold one sample: the spline is expected to be several times slower, and both weight an hour of 1 kHz
 samples in well under a second. No thread variable is set: the package limits its own BLAS threads; the former
@@ -16,7 +16,7 @@ import numpy as np
 
 import railsusp_nb as rs
 from _timing import baseline_seconds, median_seconds
-from railsusp_nb.core.response import zoh_filter
+from railsusp_nb.core.systems import zoh_filter
 
 
 def main() -> None:

@@ -2,50 +2,54 @@
 
 Quarter-car ("unicycle") railway vehicle with an Oda–Nishimura air spring, after "Mathematical Modeling and
 Control of Active Suspension System for a Quarter Car Railway Vehicle", and the whole coach in side view on four
-wheelsets with exact wheelbase delays. The package is layered, each layer a
-subpackage that imports only the ones below it (a test enforces it):
+wheelsets with exact wheelbase delays. The package is layered, each layer a subpackage that imports only the ones
+below it (import-linter contracts in pyproject.toml, checked by a test):
 
 * :mod:`railsusp_nb.symbolic` — the mechanical network as data and Newton's law in SymPy; it writes the numeric
   core's generated module and proves the paper's misprints (``from railsusp_nb.symbolic import derive, errata``);
-* :mod:`railsusp_nb.core` — the numeric core (NumPy, SciPy; never SymPy), whose public names are re-exported
-  here;
+* :mod:`railsusp_nb.core` — the numeric core (NumPy, SciPy; never SymPy), in rooms by domain, each a subpackage
+  whose ``__init__`` is its public face, each importing only the rooms below it:
+
+  - :mod:`~railsusp_nb.core.systems` — linear systems whatever they model: ``LinearModel``, joining, modes,
+    frequency responses, exact time responses, wheelset delays;
+  - :mod:`~railsusp_nb.core.vehicle` — the parameters, the derived models (quarter car, side view), the track
+    inputs, a coach's geometric filters;
+  - :mod:`~railsusp_nb.core.random` — the response to the random track: stationary r.m.s. (with exact delays),
+    spectra, the Padé lesson, cross-checks;
+  - :mod:`~railsusp_nb.core.control` and :mod:`~railsusp_nb.core.comfort` — controllers and closing the loop;
+    comfort weightings, recordings, recorded comfort;
+  - :mod:`~railsusp_nb.core.design` — ride quality of a design point, maps, trade-off, stability limit;
+  - :mod:`~railsusp_nb.core.bound` — the H2 bound, its fronts, LQG, robustness;
+
+  beside them ``_checks`` (argument checks), ``threads`` (one BLAS thread while the package computes) and ``units``
+  (display units). The public names are re-exported here;
 * :mod:`railsusp_nb.paper` — the paper's printed numbers, the hypotheses about them and the audit ledger
   (``from railsusp_nb import paper``);
 * :mod:`railsusp_nb.present` — figures, interactive panels (ipywidgets), tables and the build
   (``from railsusp_nb.present import plots, widgets``).
 """
 
-from .core.analysis import Mode, frequency_response, modes, output_psd, track_response
-from .core.coach_control import ModalSkyhook
-from .core.coach_params import MANCHESTER_BENCHMARK, MK3_COACH, CoachParams
-from .core.coach_ride import CoachRideQuality, gradient_entry
-from .core.comfort import (WEIGHTINGS, ComfortSeries, Weighting, comfort_series, sperling_gain, sperling_index,
-                           sperling_index_from_psd, weight_signal, weighted_rms, weighted_system, weighting_filter,
-                           weighting_gain)
-from .core.control import Controller, Skyhook, close_loop
-from .core.crosscheck import SimulatedRms, rms_from_psd, rms_from_simulation
-from .core.estimation import (LQG, NoiseSweep, SensorNoise, lqg_at_deflection, noise_sweep, noisy_ride_quality,
-                              noisy_rms, simulate_with_noise, with_sensor_noise)
-from .core.fronts import BoundFront, Headline, SkyhookFront, bound_front, headline, skyhook_front, skyhook_fronts
-from .core.interconnect import feedback, interconnect, series
-from .core.model import ROLES, LinearModel, quarter_car, side_view
-from .core.optimal import Bound, StateFeedback, gradient_bound, gradient_settled, h2_bound, least_deflection
-from .core.pade import pade_lesson
-from .core.params import MK3, VehicleParams
-from .core.recorded_comfort import ComfortReport, MeanComfort, comfort_report, mean_comfort, sperling_index_sampled
-from .core.recording import EXAMPLE_RIDE, Recording, read_recording, recording_from_response, write_recording
-from .core.response import Response, simulate
-from .core.ride import RideQuality, gradient_peak, ride_quality
-from .core.robustness import Margins, ParameterCase, RecoveryRow, margins, parameter_errors, recovery_sweep
-from .core.sample_rate import evaluated_band
-from .core.stability import stability_limit
-from .core.stationary import NotStableError, stationary_rms, track_relative
-from .core.sweep import SweepResult, sweep, sweep_points
-from .core.track import RandomTrack, gradient_velocity, step_velocity, time_grid
-from .core.tradeoff import DesignPoint, best_gain, design_point, join_cutoffs, least_cost, pareto_front
-from .core.wheelbase import delay_step, geometric_filters
+from .core.systems import (LinearModel, Mode, ROLES, Response, delay_step, feedback, frequency_response, interconnect,
+                           modes, series, simulate, track_response)
+from .core.vehicle import (CoachParams, MANCHESTER_BENCHMARK, MK3, MK3_COACH, RandomTrack, VehicleParams,
+                           geometric_filters, gradient_velocity, quarter_car, side_view, step_velocity, time_grid)
+from .core.random import (NotStableError, SimulatedRms, output_psd, pade_lesson, rms_from_psd, rms_from_simulation,
+                          stationary_rms, track_relative)
+from .core.control import Controller, ModalSkyhook, Skyhook, close_loop
+from .core.comfort import (ComfortReport, ComfortSeries, EXAMPLE_RIDE, GainErrorTable, MeanComfort, Recording,
+                           WEIGHTINGS, Weighting, comfort_report, comfort_series, evaluated_band, gain_error_table,
+                           mean_comfort, read_recording, recording_from_response, sperling_gain, sperling_index,
+                           sperling_index_from_psd, sperling_index_sampled, weight_signal, weighted_rms,
+                           weighted_system, weighting_filter, weighting_gain, write_recording)
+from .core.design import (CoachRideQuality, DesignPoint, RideQuality, SweepResult, best_gain, design_point,
+                          gradient_entry, gradient_peak, join_cutoffs, least_cost, pareto_front, ride_quality,
+                          stability_limit, sweep, sweep_points)
+from .core.bound import (Bound, BoundFront, Headline, LQG, Margins, NoiseSweep, ParameterCase, RecoveryRow, SensorNoise,
+                         SkyhookFront, StateFeedback, bound_front, gradient_bound, gradient_settled, h2_bound, headline,
+                         least_deflection, lqg_at_deflection, margins, noise_sweep, noisy_ride_quality, noisy_rms,
+                         parameter_errors, recovery_sweep, simulate_with_noise, skyhook_front, skyhook_fronts,
+                         with_sensor_noise)
 from .core.units import G_STANDARD
-from .core.weighting_error import GainErrorTable, gain_error_table
 from .present.report import text_table
 
 __all__ = [

@@ -10,7 +10,7 @@ import pytest
 from railsusp_nb import (MK3, RandomTrack, Skyhook, close_loop, frequency_response, gradient_peak, gradient_velocity,
                          quarter_car, ride_quality, simulate, stationary_rms, sweep, sweep_points, time_grid,
                          track_relative)
-from railsusp_nb.core import ride, tradeoff
+from railsusp_nb.core.design import ride, tradeoff
 
 TRACK = RandomTrack(2.5e-7, 31.0)
 PLANT = quarter_car(MK3)

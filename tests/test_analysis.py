@@ -62,7 +62,7 @@ def test_describe_says_what_the_mode_is_in_words_and_fixed_precision():
 
 def test_a_growing_mode_says_so():
     from railsusp_nb.paper import MisSignedSkyhook
-    from railsusp_nb.core.interconnect import feedback
+    from railsusp_nb.core.systems import feedback
 
     unstable = feedback(quarter_car(MK3), MisSignedSkyhook(1e5, fc=None).realisation())   # not via close_loop
     body = next(m for m in modes(unstable) if m.owner == "z_v")

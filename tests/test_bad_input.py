@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import railsusp_nb as rs
-from railsusp_nb.core.wheelbase import delay_step
+from railsusp_nb.core.systems import delay_step
 
 TRACK = rs.RandomTrack(2.5e-7, 31.0)
 T = rs.time_grid(2.0, 1e-3)

@@ -11,8 +11,8 @@ import numpy as np
 import pytest
 
 import railsusp_nb as rs
-from railsusp_nb.core.lq import InactiveConstraint, evaluate
-from railsusp_nb.core.optimal import Q_RANGE, h2_problem
+from railsusp_nb.core.control import InactiveConstraint, evaluate
+from railsusp_nb.core.bound import Q_RANGE, h2_problem
 
 TRACK = rs.RandomTrack(2.5e-7, 31.0)
 PASSIVE = rs.ride_quality(rs.MK3, None, TRACK)
@@ -44,7 +44,7 @@ def test_loose_feasible_budgets_give_their_bound(defl_rms):
 
 
 def test_the_loose_end_of_the_range_is_computed_too():
-    tight, loose, *_ = rs.core.optimal.deflection_range(rs.MK3, TRACK)
+    tight, loose, *_ = rs.core.bound.optimal.deflection_range(rs.MK3, TRACK)
     for budget in (1.0001 * tight, 0.9999 * loose):
         assert rs.h2_bound(rs.MK3, TRACK, budget).defl == pytest.approx(budget, rel=1e-6)
     # a tight budget costs acceleration (above the passive vehicle's), a loose one buys it
@@ -60,7 +60,7 @@ def test_implausible_or_unresolved_budgets_name_defl_rms_and_the_range(defl_rms)
 
 def test_the_range_s_reason_is_stated_in_si_and_mm():
     message = _refused(lambda: rs.h2_bound(rs.MK3, TRACK, 8.288), ValueError, "defl_rms = 8.288")
-    tight, loose, *_ = rs.core.optimal.deflection_range(rs.MK3, TRACK)
+    tight, loose, *_ = rs.core.bound.optimal.deflection_range(rs.MK3, TRACK)
     assert f"{tight:.3g} to {loose:.3g} m" in message and f"{1e3 * tight:.3g} to {1e3 * loose:.3g} mm" in message
     assert "more than any secondary suspension travels" in message
     assert "0.008288 m is in range: a length in millimetres typed as metres?" in message
@@ -192,7 +192,7 @@ def test_the_ends_of_the_q_range_agree_with_an_extended_precision_solution(q):
 ])
 def test_an_extreme_vehicle_gets_its_own_reliable_range(changes):
     params = rs.MK3.replace(**changes)
-    tight, loose, q_low, q_high = rs.core.optimal.deflection_range(params, TRACK)
+    tight, loose, q_low, q_high = rs.core.bound.optimal.deflection_range(params, TRACK)
     assert (q_low, q_high) != Q_RANGE and Q_RANGE[0] <= q_low < q_high <= Q_RANGE[1]
     middle = math.sqrt(tight * loose)
     assert rs.h2_bound(params, TRACK, middle).defl == pytest.approx(middle, rel=1e-6)

@@ -1,4 +1,4 @@
-"""Bad input to the recordings (railsusp_nb.core.recording): a failed write leaves an existing file as it was and
+"""Bad input to the recordings (railsusp_nb.core.comfort.recording): a failed write leaves an existing file as it was and
 nothing else behind, a format that loses the values is refused, a path that cannot be written is named, the reader
 decodes UTF-8 (with or without a byte-order mark) and UTF-16 with one and names the file, line and byte offset of
 anything else, a cell Python's float() would read but a CSV number is not is refused, and a recording of a simulated
@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 import railsusp_nb as rs
-from railsusp_nb.core import recording as recording_module
+from railsusp_nb.core.comfort import recording as recording_module
 
 T = np.arange(2400) / 200.0
 REC = rs.Recording(0.0, 200.0, {"z": 0.1 * np.sin(2 * np.pi * T), "x": 0.01 * np.cos(7 * T)}, "test")

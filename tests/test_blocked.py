@@ -5,7 +5,7 @@ blocks, delayed and leading taps, a feedthrough and a starting state."""
 import numpy as np
 import pytest
 
-from railsusp_nb.core import blocked
+from railsusp_nb.core.systems import blocked
 
 
 def _one_step(phi, gamma, C, D, signal, taps, samples, x0):

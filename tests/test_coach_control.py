@@ -69,7 +69,7 @@ def test_modal_skyhook_needs_a_coach():
 
 
 def test_an_actuator_without_its_body_point_is_refused():
-    plant = rs.core.interconnect.rename(rs.side_view(rs.MK3_COACH), outputs={"zd_front": "v_front"})
+    plant = rs.core.systems.rename(rs.side_view(rs.MK3_COACH), outputs={"zd_front": "v_front"})
     with pytest.raises(ValueError, match="f_act_front"):
         rs.close_loop(plant, rs.Skyhook(30e3, fc=None))
 

@@ -6,7 +6,7 @@ from scipy import signal
 
 from railsusp_nb import (MK3, NotStableError, RandomTrack, Skyhook, close_loop, quarter_car, ride_quality,
                          stability_limit, stationary_rms, sweep, track_relative)
-from railsusp_nb.core import ride
+from railsusp_nb.core.design import ride
 
 TRACK = RandomTrack(2.5e-7, 31.0)
 PLANT = quarter_car(MK3)

@@ -11,7 +11,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from railsusp_nb import MK3, ROLES, VehicleParams, quarter_car
-from railsusp_nb.core.params import RANGES
+from railsusp_nb.core.vehicle import RANGES
 from railsusp_nb.symbolic import derive, errata
 from railsusp_nb.symbolic.network import SIDE_VIEW, Body, Damper, Mirror, Network, Node, Output, Spring, Track
 

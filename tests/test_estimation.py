@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import railsusp_nb as rs
-from railsusp_nb.core.optimal import h2_problem
+from railsusp_nb.core.bound import h2_problem
 
 TRACK = rs.RandomTrack(2.5e-7, 31.0)
 SKY = rs.ride_quality(rs.MK3, rs.Skyhook(30e3, 0.1, 0.7), TRACK)
@@ -154,7 +154,7 @@ def test_lqg_degrades_monotonically_with_noise():
 def test_margins_agree_with_python_control(make):
     controller = make()
     m = rs.margins(PLANT, controller)
-    A, B, C, D = rs.core.robustness.loop_at_actuator(PLANT, controller)
+    A, B, C, D = rs.core.bound.robustness.loop_at_actuator(PLANT, controller)
     gm, pm, _, _, wgc, _ = control.stability_margins(control.ss(A, B, -C, -D))
     # both find one phase crossover above the gain and one gain crossover: root finds to 1e-7
     assert m.gain_up == pytest.approx(gm, rel=1e-6)

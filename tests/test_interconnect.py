@@ -1,4 +1,4 @@
-"""The one interconnection helper (railsusp_nb.core.interconnect): series and feedback against block matrices
+"""The one interconnection helper (railsusp_nb.core.systems.joining): series and feedback against block matrices
 written out by hand, the algebraic loop with feedthrough on both sides, shared disturbances and merged track states,
 outputs of one name in two blocks, renaming, new outputs, and every refusal."""
 
@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from railsusp_nb import MK3, LinearModel, Skyhook, close_loop, feedback, interconnect, quarter_car, series
-from railsusp_nb.core.interconnect import rename, with_outputs
+from railsusp_nb.core.systems import rename, with_outputs
 
 RNG = np.random.default_rng(20240610)
 

@@ -20,15 +20,26 @@ def _lint(cwd: Path) -> subprocess.CompletedProcess:
 def test_layer_contracts_are_kept():
     done = _lint(ROOT)
     assert done.returncode == 0, done.stdout + done.stderr
-    assert "4 kept, 0 broken" in done.stdout, done.stdout
+    assert "5 kept, 0 broken" in done.stdout, done.stdout
 
 
-def test_a_core_module_importing_sympy_breaks_a_contract(tmp_path):
+def _broken(tmp_path: Path, module: str, lines: str) -> str:
+    """The linter's report on a copy of the package with ``lines`` appended to ``module`` (a path in the core)."""
     shutil.copytree(ROOT / "railsusp_nb", tmp_path / "railsusp_nb", ignore=shutil.ignore_patterns("__pycache__"))
     shutil.copy(ROOT / "pyproject.toml", tmp_path / "pyproject.toml")
-    analysis = tmp_path / "railsusp_nb" / "core" / "analysis.py"
-    analysis.write_text(analysis.read_text() + "\nimport sympy  # noqa\nfrom ..present import plots  # noqa\n")
+    path = tmp_path / "railsusp_nb" / "core" / module
+    path.write_text(path.read_text() + lines)
     done = subprocess.run([str(LINT), "--no-cache", "--no-logo"], cwd=tmp_path, capture_output=True, text=True,
                           timeout=300, env={"PYTHONPATH": str(tmp_path), "PATH": ""})
     assert done.returncode != 0
-    assert "BROKEN" in done.stdout and "railsusp_nb.core.analysis -> sympy" in done.stdout, done.stdout
+    return done.stdout
+
+
+def test_a_core_module_importing_sympy_breaks_a_contract(tmp_path):
+    report = _broken(tmp_path, "systems/eigenmodes.py", "\nimport sympy  # noqa\nfrom ...present import plots  # noqa\n")
+    assert "BROKEN" in report and "railsusp_nb.core.systems.eigenmodes -> sympy" in report, report
+
+
+def test_a_room_importing_a_room_above_it_breaks_a_contract(tmp_path):
+    report = _broken(tmp_path, "systems/eigenmodes.py", "\nfrom ..design import ride_quality  # noqa\n")
+    assert "BROKEN" in report and "railsusp_nb.core.systems.eigenmodes -> railsusp_nb.core.design" in report, report

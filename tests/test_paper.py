@@ -212,7 +212,7 @@ def test_printed_eq1_acceleration_is_stationary_and_its_deflection_is_not():
 
 def test_an_unstable_loop_about_the_lifted_equilibrium_is_not_stable_error():
     """The audit reports an unstable loop as NotStableError, like the core."""
-    from railsusp_nb.core.interconnect import feedback
+    from railsusp_nb.core.systems import feedback
 
     model = paper.printed_eq1_model(MK3)
     unstable = feedback(model, paper.MisSignedSkyhook(1e5, fc=None).realisation())

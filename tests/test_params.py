@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from railsusp_nb import MK3, VehicleParams, quarter_car
-from railsusp_nb.core.params import RANGES
+from railsusp_nb.core.vehicle import RANGES
 
 TABLE_4 = {"m_b": 38000.0, "m_t": 2500.0, "k_az": 0.0, "k_sz": 1.16e6, "k_rz": 5.08e5, "c_rz": 5.0e4,
            "k_pz": 4.935e6, "c_pz": 50740.0}

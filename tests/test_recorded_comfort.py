@@ -1,4 +1,4 @@
-"""EN 12299 comfort of sampled accelerations (railsusp_nb.core.recorded_comfort, comfort_series): the mean-comfort
+"""EN 12299 comfort of sampled accelerations (railsusp_nb.core.comfort.recorded, comfort_series): the mean-comfort
 index against hand computations, the percentile convention, vertical-only input, a simulated ride written to CSV
 against the model's exact covariance value, and how far the 5 s values moved from the zero-order hold."""
 
@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import railsusp_nb as rs
-from railsusp_nb.core.response import zoh_filter
+from railsusp_nb.core.systems import zoh_filter
 
 TRACK = rs.RandomTrack(2.5e-7, 31.0)
 PLANT = rs.quarter_car(rs.MK3)

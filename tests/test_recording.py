@@ -1,4 +1,4 @@
-"""Recordings (railsusp_nb.core.recording): bad CSV files refused with the problem and the line, units required
+"""Recordings (railsusp_nb.core.comfort.recording): bad CSV files refused with the problem and the line, units required
 and checked, headers, comments and subsets of axes, the writer's round trip, the Recording's own checks and the
 recording of a simulated ride."""
 

@@ -39,6 +39,19 @@ def test_readme_lists_every_notebook():
         assert f"`{nb.name}`" in readme, nb.name
 
 
+def test_readme_layout_lists_every_module():
+    """Each folder of the package has a row in the README's layout table that names every module in it."""
+    readme = (ROOT / "README.md").read_text()
+    rows = {line.split("|")[1].strip().strip("`"): line for line in readme.splitlines()
+            if line.startswith("| `railsusp_nb/")}
+    for folder in sorted({p.parent for p in (ROOT / "railsusp_nb").rglob("*.py")} - {ROOT / "railsusp_nb"}):
+        key = f"{folder.relative_to(ROOT).as_posix()}/"
+        assert key in rows, f"no row for {key}"
+        for module in sorted(folder.glob("*.py")):
+            if module.stem not in ("__init__", "__main__"):
+                assert f"`{module.stem}`" in rows[key], f"{key} row does not name {module.stem}"
+
+
 class _Runs:
     """Stands in for subprocess.run: records each command, answers with ``returncode``."""
 

@@ -1,4 +1,4 @@
-"""The comfort weightings on sampled signals (weight_signal, railsusp_nb.core.hold, .sample_rate, .weighting_error):
+"""The comfort weightings on sampled signals (weight_signal, railsusp_nb.core.systems.hold, .sample_rate, .weighting_error):
 the weighted r.m.s. of seeded band-limited signals at 100, 200, 500 and 1000 Hz against the analog filter (exact by
 FFT), the lag gone, the gain within 1 % up to 0.3·fs, the recursion against independent routes (a plain state-space
 loop, an ODE solver driven by scipy's spline, scipy's bilinear discretisation, the zero-order-hold engine of
@@ -13,10 +13,10 @@ import pytest
 from scipy import integrate, interpolate, ndimage, signal
 
 import railsusp_nb as rs
-from railsusp_nb.core import comfort, weighting_error as we
+from railsusp_nb.core.comfort import weighting as comfort, weighting_error as we
 from railsusp_nb.core.comfort import weighting_filter
-from railsusp_nb.core.response import zoh_filter
-from railsusp_nb.core.sample_rate import BAND_LOW_HZ, F_TOP_RATIO
+from railsusp_nb.core.systems import zoh_filter
+from railsusp_nb.core.comfort import BAND_LOW_HZ, F_TOP_RATIO
 
 RATES = (100.0, 200.0, 500.0, 1000.0)
 TRACK = rs.RandomTrack(2.5e-7, 31.0)
@@ -240,7 +240,7 @@ def test_the_discretisation_is_the_analog_filter_driven_by_the_spline():
 
 def test_zero_order_hold_variant_equals_the_engine_of_simulate():
     """With the zero-order hold the generic discretisation (the hold's matrix exponential, its start in the steady
-    state) is the exact zero-order-hold recursion of ``railsusp_nb.simulate`` (:func:`railsusp_nb.core.response.
+    state) is the exact zero-order-hold recursion of ``railsusp_nb.simulate`` (:func:`railsusp_nb.core.systems.response.
     zoh_filter`: its own discretisation, from rest; weight_signal's method before the spline; 1 kHz, a signal starting
     at 0 so that both start at rest): equal to 1e-11 of the peak (rounding of two discretisations)."""
     t = rs.time_grid(10.0, 1e-3)

@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 import railsusp_nb as rs
-from railsusp_nb.core.coach_params import RANGES, coach_from_quarter_car
-from railsusp_nb.core.interconnect import interconnect, rename, with_outputs
+from railsusp_nb.core.vehicle import COACH_RANGES, coach_from_quarter_car
+from railsusp_nb.core.systems import interconnect, rename, with_outputs
 from railsusp_nb.symbolic import derive
 from railsusp_nb.symbolic.network import SIDE_VIEW, SIDE_VIEW_SIMPLE
 
@@ -111,7 +111,7 @@ def test_bad_coach_parameters_are_named(changes, error, name):
 
 
 def test_coach_ranges_share_the_quarter_cars_and_the_builder_checks_its_geometry():
-    assert RANGES["m_b"] == rs.core.params.RANGES["m_b"]
+    assert COACH_RANGES["m_b"] == rs.core.vehicle.params.RANGES["m_b"]
     with pytest.raises(TypeError, match="params"):
         coach_from_quarter_car(rs.MK3_COACH, 8.0, 1.3, 23.0)
     with pytest.raises(ValueError, match="body_length"):

@@ -8,7 +8,7 @@ import pytest
 from scipy import linalg, signal
 
 import railsusp_nb as rs
-from railsusp_nb.core.wheelbase import wheelset_delays, whole_sample_shifts
+from railsusp_nb.core.systems import wheelset_delays, whole_sample_shifts
 
 TRACK = rs.RandomTrack(2.5e-7, 31.0)
 

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import railsusp_nb as rs
-from railsusp_nb.core import tradeoff as to
+from railsusp_nb.core.design import tradeoff as to
 
 TRACK = rs.RandomTrack(2.5e-7, 31.0)
 GAINS = np.linspace(0.0, 300e3, 13)                 # 0, 25, ..., 300 kN·s/m

@@ -3,7 +3,7 @@
 IndexError or OverflowError, a NaN result, a hang or a silent clamp.
 
 Part 1 pins the examples a new user met first. Part 2 is a table of bad calls per public entry point of
-``railsusp_nb.__all__``, ``railsusp_nb.paper.__all__`` and ``railsusp_nb.core.interconnect.__all__``, and a test
+``railsusp_nb.__all__``, ``railsusp_nb.paper.__all__`` and ``railsusp_nb.core.systems.joining.__all__``, and a test
 that every such entry point has a row (a new public function must come with its bad-input cases). Checks in more
 detail live beside each module's own tests: test_stationary (lift, cross-checks), test_sweep (strings for arrays,
 sweep_points' checks), test_tradeoff (wrong types), test_comfort (gains at any frequency, strings), test_paper
@@ -18,7 +18,7 @@ import pytest
 
 import railsusp_nb as rs
 from railsusp_nb import paper
-from railsusp_nb.core import interconnect as ic
+from railsusp_nb.core.systems import joining as ic
 
 TRACK = rs.RandomTrack(2.5e-7, 31.0)
 PLANT = rs.quarter_car(rs.MK3)
@@ -514,7 +514,7 @@ CASES = {
         (lambda: paper.table3_trend(rows="rows"), TypeError, "rows"),
         (lambda: paper.table3_trend(fit_gains=40e3), TypeError, "fit_gains"),
     ],
-    # --- railsusp_nb.core.interconnect (interconnect, series, feedback: above)
+    # --- railsusp_nb.core.systems.joining (interconnect, series, feedback: above)
     "rename": [(lambda: ic.rename(PLANT, states={"nope": "x"}), ValueError, "states"),
                (lambda: ic.rename(PLANT, outputs={"z_v": "defl"}), ValueError, "outputs"),
                (lambda: ic.rename("plant"), TypeError, "system")],

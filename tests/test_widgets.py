@@ -13,7 +13,7 @@ from IPython.core.ultratb import VerboseTB
 
 import railsusp_nb as rs
 from railsusp_nb import MK3, NotStableError, RandomTrack, Skyhook, close_loop, modes, quarter_car, ride_quality, sweep
-from railsusp_nb.core.response import max_time_step
+from railsusp_nb.core.systems import max_time_step
 from railsusp_nb.present import site, widgets
 from railsusp_nb.present.widgets import (PLACEHOLDER, SkyhookPanel, TradeoffPanel, bandwidth_slider, cutoff_slider,
                                          damping_slider, gain_slider)

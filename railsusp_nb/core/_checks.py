@@ -16,6 +16,11 @@ from numbers import Real
 import numpy as np
 
 
+#: The highest vehicle speed of the workbook [m/s] (540 km/h: beyond any wheel-on-rail train), and the lowest.
+MAX_SPEED = 150.0
+MIN_SPEED = 0.1
+
+
 def _short(value: object) -> str:
     text = repr(value)
     return text if len(text) <= 80 else text[:77] + "..."
@@ -61,6 +66,12 @@ def within(name: str, value: object, low: float, high: float, unit: str = "") ->
     if not low <= x <= high:
         raise ValueError(f"{name} = {value!r} is out of range; valid range: {valid}")
     return x
+
+
+def speed(name: str, value: object) -> float:
+    """A vehicle speed [m/s], :data:`MIN_SPEED` to :data:`MAX_SPEED`."""
+    __tracebackhide__ = True
+    return within(name, value, MIN_SPEED, MAX_SPEED, "m/s")
 
 
 def non_zero(name: str, value: object, limit: float, unit: str = "") -> float:

@@ -27,12 +27,12 @@ from pathlib import Path
 
 import numpy as np
 
-from ..core.model import quarter_car
-from ..core.params import MK3
-from ..core.recorded_comfort import comfort_report
-from ..core.recording import EXAMPLE_RIDE, Recording, read_recording, write_recording
-from ..core.response import simulate
-from ..core.track import RandomTrack, time_grid
+from ..core.vehicle import quarter_car
+from ..core.vehicle import MK3
+from ..core.comfort import comfort_report
+from ..core.comfort import EXAMPLE_RIDE, Recording, read_recording, write_recording
+from ..core.systems import simulate
+from ..core.vehicle import RandomTrack, time_grid
 
 __all__ = ["FS", "DURATION", "SEED_TRACK", "SEED_HORIZONTAL", "TRACK", "HORIZONTAL", "example", "write", "main"]
 

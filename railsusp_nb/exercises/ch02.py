@@ -8,12 +8,12 @@ import math
 
 import numpy as np
 
-from ..core.analysis import modes
+from ..core.systems import modes
 from ..core.control import Skyhook, close_loop
-from ..core.model import quarter_car
-from ..core.params import MK3
-from ..core.response import simulate
-from ..core.track import gradient_velocity, step_velocity, time_grid
+from ..core.vehicle import quarter_car
+from ..core.vehicle import MK3
+from ..core.systems import simulate
+from ..core.vehicle import gradient_velocity, step_velocity, time_grid
 from ..paper.printed import PAPER_OPERATING_POINT as OP
 from ._framework import Exercise, register
 

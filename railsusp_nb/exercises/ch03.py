@@ -6,9 +6,9 @@ from __future__ import annotations
 
 import math
 
-from ..core.params import MK3
-from ..core.ride import ride_quality
-from ..core.track import RandomTrack
+from ..core.vehicle import MK3
+from ..core.design import ride_quality
+from ..core.vehicle import RandomTrack
 from ..paper.printed import PAPER_OPERATING_POINT as OP
 from ._framework import Exercise, register
 

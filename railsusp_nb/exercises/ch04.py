@@ -6,13 +6,13 @@ from __future__ import annotations
 
 from scipy.optimize import brentq
 
-from ..core.analysis import modes
+from ..core.systems import modes
 from ..core.control import Skyhook, close_loop
-from ..core.model import quarter_car
-from ..core.params import MK3
-from ..core.stability import stability_limit
-from ..core.stationary import stationary_rms
-from ..core.track import RandomTrack
+from ..core.vehicle import quarter_car
+from ..core.vehicle import MK3
+from ..core.design import stability_limit
+from ..core.random import stationary_rms
+from ..core.vehicle import RandomTrack
 from ..paper.printed import PAPER_OPERATING_POINT as POINT
 from ._framework import Exercise, register
 

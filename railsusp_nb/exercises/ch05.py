@@ -8,11 +8,11 @@ import numpy as np
 from scipy.optimize import minimize_scalar
 
 from ..core.control import Skyhook
-from ..core.params import MK3
-from ..core.ride import ride_quality
-from ..core.sweep import sweep
-from ..core.track import RandomTrack
-from ..core.tradeoff import best_gain, design_point
+from ..core.vehicle import MK3
+from ..core.design import ride_quality
+from ..core.design import sweep
+from ..core.vehicle import RandomTrack
+from ..core.design import best_gain, design_point
 from ..paper.printed import PAPER_OPERATING_POINT as POINT
 from ._framework import Exercise, register
 

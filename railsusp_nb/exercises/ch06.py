@@ -3,10 +3,10 @@ read as a proportion, the mis-signed loop's stability limit and the reduction th
 
 from __future__ import annotations
 
-from ..core.params import MK3
-from ..core.ride import ride_quality
-from ..core.stability import stability_limit
-from ..core.track import RandomTrack
+from ..core.vehicle import MK3
+from ..core.design import ride_quality
+from ..core.design import stability_limit
+from ..core.vehicle import RandomTrack
 from ..paper import MisSignedSkyhook, PAPER_ACTIVE, PAPER_OPERATING_POINT as P, PAPER_PASSIVE
 from ._framework import Exercise, register
 

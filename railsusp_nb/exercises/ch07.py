@@ -7,10 +7,10 @@ from __future__ import annotations
 
 from ..core.comfort import sperling_index
 from ..core.control import Skyhook, close_loop
-from ..core.model import quarter_car
-from ..core.params import MK3
-from ..core.ride import ride_quality
-from ..core.track import RandomTrack
+from ..core.vehicle import quarter_car
+from ..core.vehicle import MK3
+from ..core.design import ride_quality
+from ..core.vehicle import RandomTrack
 from ..paper.printed import PAPER_OPERATING_POINT as POINT
 from ._framework import Exercise, register
 

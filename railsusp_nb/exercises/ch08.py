@@ -4,12 +4,12 @@ the coach rides worse. Every answer is computed from the package when the check 
 
 from __future__ import annotations
 
-from ..core.analysis import modes
-from ..core.coach_params import MANCHESTER_BENCHMARK, MK3_COACH
-from ..core.coach_ride import coach_ride_quality
-from ..core.model import side_view
-from ..core.track import RandomTrack
-from ..core.wheelbase import wheelset_delays
+from ..core.systems import modes
+from ..core.vehicle import MANCHESTER_BENCHMARK, MK3_COACH
+from ..core.design import coach_ride_quality
+from ..core.vehicle import side_view
+from ..core.vehicle import RandomTrack
+from ..core.systems import wheelset_delays
 from ._framework import Exercise, register
 
 __all__ = ["SPEED", "rear_delay", "pitch_hz", "bounce_cancelling_speed", "worse_end"]

@@ -3,13 +3,13 @@
 from __future__ import annotations
 
 from ..core.control import Skyhook, close_loop
-from ..core.estimation import lqg_at_deflection
-from ..core.model import quarter_car
-from ..core.optimal import gradient_settled, h2_bound
-from ..core.params import MK3
-from ..core.ride import ride_quality
-from ..core.stationary import NotStableError
-from ..core.track import RandomTrack
+from ..core.bound import lqg_at_deflection
+from ..core.vehicle import quarter_car
+from ..core.bound import gradient_settled, h2_bound
+from ..core.vehicle import MK3
+from ..core.design import ride_quality
+from ..core.random import NotStableError
+from ..core.vehicle import RandomTrack
 from ._framework import Exercise, register
 
 TRACK = RandomTrack(2.5e-7, 31.0)

@@ -30,15 +30,17 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..core import _checks
-from ..core.control import Controller, Skyhook, close_loop, skyhook_law
-from ..core.interconnect import interconnect, rename, with_outputs
-from ..core.model import LinearModel, quarter_car
-from ..core.params import MK3, VehicleParams
-from ..core.response import simulate
-from ..core.ride import RideQuality
-from ..core.stationary import stationary_rms, track_relative
-from ..core.track import MAX_SPEED as _MAX_SPEED
-from ..core.track import RandomTrack, time_grid
+from ..core.control import Controller, Skyhook, close_loop
+from ..core.control.skyhook import skyhook_law
+from ..core.systems import interconnect, rename, with_outputs
+from ..core.systems import LinearModel
+from ..core.vehicle import quarter_car
+from ..core.vehicle import MK3, VehicleParams
+from ..core.systems import simulate
+from ..core.design import RideQuality
+from ..core.random import stationary_rms, track_relative
+from ..core.vehicle import MAX_SPEED as _MAX_SPEED
+from ..core.vehicle import RandomTrack, time_grid
 
 __all__ = [
     "open_loop", "OpenLoopRide", "open_loop_ride_quality", "MisSignedSkyhook", "PrintedSkyhook",
@@ -64,7 +66,7 @@ def open_loop(params: VehicleParams, controller: Controller) -> LinearModel:
 
     Hypothesis encoded: the paper's active results come from a force demand f = −c_sky ż_v,passive (ideal law) or
     −c_sky v̂_passive (practical law: ``controller.realisation()`` applied to the passive vehicle's measurement),
-    applied to the vehicle without closing the loop. Built by :func:`railsusp_nb.core.interconnect.interconnect`
+    applied to the vehicle without closing the loop. Built by :func:`railsusp_nb.core.systems.interconnect`
     from three blocks, linear and exact:
 
     * a copy of the passive plant without its force input, states and outputs ``<name>_passive``, driven by the

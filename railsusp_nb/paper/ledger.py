@@ -8,15 +8,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..core.analysis import modes
+from ..core.systems import modes
 from ..core.control import Skyhook, close_loop
-from ..core.model import quarter_car
-from ..core.params import MK3, VehicleParams
-from ..core.response import simulate
-from ..core.ride import RideQuality, ride_quality
-from ..core.stability import stability_limit
-from ..core.stationary import stationary_rms
-from ..core.track import RandomTrack, step_velocity, time_grid
+from ..core.vehicle import quarter_car
+from ..core.vehicle import MK3, VehicleParams
+from ..core.systems import simulate
+from ..core.design import RideQuality, ride_quality
+from ..core.design import stability_limit
+from ..core.random import stationary_rms
+from ..core.vehicle import RandomTrack, step_velocity, time_grid
 from ..core.units import G_STANDARD
 from .experiments import gradient_test, optimum_gain, step_test
 from .hypotheses import (MisSignedSkyhook, PrintedSkyhook, _track, lifted_equilibrium, open_loop_ride_quality,

@@ -10,14 +10,15 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from ..core.control import Controller, close_loop
-from ..core.estimation import NoiseSweep, SensorNoise
-from ..core.fronts import BoundFront, SkyhookFront
-from ..core.model import quarter_car
-from ..core.params import VehicleParams
-from ..core.response import simulate
-from ..core.ride import RideQuality, gradient_grid
-from ..core.robustness import RecoveryRow
-from ..core.track import RandomTrack, gradient_velocity
+from ..core.bound import NoiseSweep, SensorNoise
+from ..core.bound import BoundFront, SkyhookFront
+from ..core.vehicle import quarter_car
+from ..core.vehicle import VehicleParams
+from ..core.systems import simulate
+from ..core.design import RideQuality
+from ..core.design.ride import gradient_grid
+from ..core.bound import RecoveryRow
+from ..core.vehicle import RandomTrack, gradient_velocity
 from ..core.units import G_STANDARD
 from .figure_marks import acc_label
 

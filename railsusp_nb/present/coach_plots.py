@@ -9,15 +9,16 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 from matplotlib.patches import Rectangle
 
-from ..core.analysis import modes, track_response
-from ..core.coach_params import CoachParams
-from ..core.coach_ride import POSITIONS
-from ..core.model import LinearModel, side_view
-from ..core.pade import PadeLesson
-from ..core.response import Response
-from ..core.track import RandomTrack
+from ..core.systems import modes, track_response
+from ..core.vehicle import CoachParams
+from ..core.design import POSITIONS
+from ..core.systems import LinearModel
+from ..core.vehicle import side_view
+from ..core.random import PadeLesson
+from ..core.systems import Response
+from ..core.vehicle import RandomTrack
 from ..core.units import G_STANDARD
-from ..core.wheelbase import geometric_filters
+from ..core.vehicle import geometric_filters
 from .figure_marks import acc_label
 
 __all__ = ["POSITION_COLOURS", "plot_geometric_filters", "plot_end_spectra", "plot_speed_sweep", "plot_gain_map",

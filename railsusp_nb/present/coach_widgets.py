@@ -12,14 +12,14 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from ..core import _checks
-from ..core.analysis import track_response
-from ..core.coach_control import ModalSkyhook
-from ..core.coach_params import MK3_COACH, CoachParams
-from ..core.coach_ride import POSITIONS, CoachRideQuality, coach_ride_quality, gradient_entry
+from ..core.systems import track_response
+from ..core.control import ModalSkyhook
+from ..core.vehicle import MK3_COACH, CoachParams
+from ..core.design import POSITIONS, CoachRideQuality, coach_ride_quality, gradient_entry
 from ..core.control import close_loop
-from ..core.model import side_view
-from ..core.stationary import NotStableError
-from ..core.track import RandomTrack
+from ..core.vehicle import side_view
+from ..core.random import NotStableError
+from ..core.vehicle import RandomTrack
 from .widgets import _FC_RANGE, _STYLE, _Panel, _instability, _layout, _sig3, _table, cutoff_slider, gain_slider
 
 __all__ = ["speed_slider", "pitch_gain_slider", "CoachPanel"]

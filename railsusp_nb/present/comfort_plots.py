@@ -13,9 +13,9 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from ..core import _checks
-from ..core.recorded_comfort import EN12299_WEIGHTING, ComfortReport
-from ..core.sample_rate import evaluated_band
-from ..core.weighting_error import COMPARED, gain_error
+from ..core.comfort import EN12299_WEIGHTING, ComfortReport
+from ..core.comfort import evaluated_band
+from ..core.comfort import COMPARED, gain_error
 
 __all__ = ["plot_comfort_report", "plot_gain_errors"]
 

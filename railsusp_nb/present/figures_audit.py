@@ -13,7 +13,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.figure import Figure
 
-from ..core.ride import RideQuality
+from ..core.design import RideQuality
 from ..paper import Drift, GainOptimum, OpenLoopRide, PaperRow
 from .figure_marks import acc_label, mark_paper_choice
 

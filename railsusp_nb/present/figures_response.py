@@ -7,7 +7,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.axes import Axes
 
-from ..core.model import LinearModel
+from ..core.systems import LinearModel
 from ..core.units import G_STANDARD
 from .plots import mark_mode_lines, ratio_label
 

@@ -8,7 +8,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.axes import Axes
 
-from ..core.track import RandomTrack
+from ..core.vehicle import RandomTrack
 from .plots import axis_label
 
 __all__ = ["plot_track_spectrum", "plot_track_sample"]

@@ -6,12 +6,12 @@ from __future__ import annotations
 import dataclasses
 
 from ..core import _checks
-from ..core.params import MK3, RANGES, VehicleParams
+from ..core.vehicle import MK3, RANGES, VehicleParams
 from .report import text_table
 
 __all__ = ["vehicle_name", "parameter_table"]
 
-#: SI unit of a parameter (as in :data:`railsusp_nb.core.params.RANGES`) → (factor, display unit) for a name.
+#: SI unit of a parameter (as in :data:`railsusp_nb.core.vehicle.params.RANGES`) → (factor, display unit) for a name.
 _DISPLAY = {"kg": (1.0, "kg"), "N/m": (1e-3, "kN/m"), "N*s/m": (1e-3, "kN·s/m")}
 #: SI unit → how the parameter table prints it.
 _TABLE_UNIT = {"kg": "kg", "N/m": "N/m", "N*s/m": "N·s/m"}

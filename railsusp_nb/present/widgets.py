@@ -13,7 +13,7 @@ What a student sees, whatever the sliders say:
 * the figure carries a stamp of the design point and its r.m.s. values, so that a static copy (``panel.png()``)
   says what it shows;
 * the time grids are the panel's own: the figure's grid is fixed, and each design is simulated on a step fine
-  enough for its fastest mode (:func:`railsusp_nb.core.response.max_time_step`), the track input held between the
+  enough for its fastest mode (:func:`railsusp_nb.core.systems.response.max_time_step`), the track input held between the
   figure's samples, so no slider position can ask for a step the student never chose;
 * before the notebook runs, a panel's stored output is one line (:data:`PLACEHOLDER`), not a widget's repr;
 * one update at a time: JupyterLab's kernels may deliver slider messages on more than one thread.
@@ -37,16 +37,17 @@ from matplotlib.figure import Figure
 from PIL import Image
 
 from ..core import _checks
-from ..core.analysis import Mode, frequency_response, modes
+from ..core.systems import Mode, frequency_response, modes
 from ..core.control import Skyhook, close_loop
-from ..core.interconnect import feedback
-from ..core.model import LinearModel, quarter_car
-from ..core.params import MK3, VehicleParams
-from ..core.response import max_time_step, simulate
-from ..core.ride import RideQuality, ride_quality
-from ..core.stationary import NotStableError
-from ..core.sweep import SweepResult
-from ..core.track import RandomTrack, gradient_velocity, time_grid
+from ..core.systems import feedback
+from ..core.systems import LinearModel
+from ..core.vehicle import quarter_car
+from ..core.vehicle import MK3, VehicleParams
+from ..core.systems import max_time_step, simulate
+from ..core.design import RideQuality, ride_quality
+from ..core.random import NotStableError
+from ..core.design import SweepResult
+from ..core.vehicle import RandomTrack, gradient_velocity, time_grid
 from ..paper.printed import PAPER_OPERATING_POINT
 from .figure_marks import acc_label, mark_passive, percent_g
 from .figures_tradeoff import plot_tradeoff_curves

@@ -11,7 +11,7 @@ accelerations and node velocities solve that linear system; stacking them with t
 with u the actuator forces and ζ the track velocities.
 
 SymPy is needed only here (the symbolic layer). ``python -m railsusp_nb.symbolic.derive`` writes
-:mod:`railsusp_nb.core._generated` with ``sympy.lambdify(..., cse=True)``, together with what the derivation knows
+:mod:`railsusp_nb.core.vehicle._generated` with ``sympy.lambdify(..., cse=True)``, together with what the derivation knows
 about each state (its role: displacement, velocity, massless node or track; the coordinate it belongs to; the
 rigid lift with the rail); the numeric runtime imports that module and never SymPy. ``--check`` exits non-zero if
 the committed module differs from a fresh derivation.
@@ -41,9 +41,9 @@ __all__ = [
 ]
 
 #: The generated numeric module: it belongs to the numeric core, which imports it (and never this module).
-GENERATED_PATH = Path(__file__).resolve().parent.parent / "core" / "_generated.py"
+GENERATED_PATH = Path(__file__).resolve().parent.parent / "core" / "vehicle" / "_generated.py"
 
-#: Networks compiled into :mod:`railsusp_nb.core._generated`, by function name. Add a network here to generate it.
+#: Networks compiled into :mod:`railsusp_nb.core.vehicle._generated`, by function name. Add a network here to generate it.
 NETWORKS: dict[str, Network] = {"quarter_car": QUARTER_CAR, "side_view": SIDE_VIEW,
                                 "side_view_simple": SIDE_VIEW_SIMPLE}
 
@@ -401,7 +401,7 @@ from numpy import {imports}
 
 
 def generate_source(networks: dict[str, Network] | None = None) -> str:
-    """Text of :mod:`railsusp_nb.core._generated` for ``networks`` (default: :data:`NETWORKS`)."""
+    """Text of :mod:`railsusp_nb.core.vehicle._generated` for ``networks`` (default: :data:`NETWORKS`)."""
     networks = NETWORKS if networks is None else networks
     blocks, imports = [], set()
     for name, network in networks.items():

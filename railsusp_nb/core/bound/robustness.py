@@ -1,0 +1,275 @@
+"""Robustness of a controller on the quarter car: stability margins with the loop broken at the actuator, and the
+random-track r.m.s. when the plant's parameters are off while the controller is not.
+
+**Margins.** With the loop cut at the actuator force the return ratio is L(s) = −G(s), G the transfer from the force
+that acts on the plant to the force the controller then demands (negative-feedback convention: the closed loop is
+stable and 1 + L has no zeros in the right half plane). The *gain margins* are the exact interval
+(k_down, k_up) around 1 of gains k in series with the actuator for which the closed loop stays asymptotically
+stable — found from the closed-loop eigenvalues (a scan over 1e−4 … 1e4, edges by bisection), so they hold for
+open-loop-unstable controllers too (an LQG controller can be). The *phase margin* is the least phase change, lag
+or lead, that puts L(jω_c) on −1 at a gain crossover |L(jω_c)| = 1: 180° − |∠L(jω_c)|, the least over the
+crossovers; the *delay margin* is the least pure delay at the actuator that destabilises: the lag
+(∠L + 180°) mod 360° needed at a crossover over its frequency, the least over the crossovers.
+
+The broken loop is built by the one interconnection helper (the controller's force renamed ``f_ctrl``, so the
+plant's ``f_act`` stays an input) and analysed in track-relative coordinates (the track state is not moved by
+the actuator).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy import optimize
+
+from .. import _checks
+from ..control import Controller
+from .estimation import RECOVERY_MAX, SensorNoise, lqg_at_deflection, noisy_ride_quality
+from ..systems import interconnect, rename
+from ..systems import LinearModel
+from ..vehicle import quarter_car
+from ..vehicle import RANGES, VehicleParams
+from ..design import ride_quality
+from ..random import NotStableError, stable
+from ..threads import single_threaded
+from ..vehicle import RandomTrack
+from ..units import RmsDisplay
+
+__all__ = ["Margins", "loop_at_actuator", "margins", "ParameterCase", "parameter_errors", "RecoveryRow",
+           "recovery_sweep"]
+
+_K_RANGE = (1e-4, 1e4)
+
+
+_QUARTER_CAR_CONTROLLERS = ("a controller for the quarter car that measures its outputs and drives its one actuator "
+                             "'f_act', e.g. railsusp_nb.Skyhook(30e3), a railsusp_nb.LQG or an h2_bound's controller")
+
+
+def _block(model: LinearModel, controller: Controller) -> LinearModel:
+    """``controller``'s block for the one-actuator plant ``model``, checked: margins and parameter errors are
+    defined for one loop, cut at one actuator force."""
+    __tracebackhide__ = True
+    _checks.instance("model", model, LinearModel, "a LinearModel, e.g. railsusp_nb.quarter_car(railsusp_nb.MK3)")
+    _checks.instance("controller", controller, Controller, "a controller with realisation(), e.g. "
+                     "railsusp_nb.Skyhook(30e3)")
+    if not model.inputs:
+        raise ValueError(f"model has no inputs (states {model.states[:6]}...): it is already a closed loop, with no "
+                         "actuator force left to cut the loop at; valid: the open-loop plant, e.g. "
+                         "railsusp_nb.quarter_car(railsusp_nb.MK3), with the controller passed separately")
+    if model.inputs != ("f_act",):
+        raise ValueError(f"model has the inputs {model.inputs}; margins are defined for one actuator loop, cut at its "
+                         "force: valid: the quarter car with its one input 'f_act', railsusp_nb.quarter_car(params) "
+                         "(a coach in side view has two actuators, f_act_front and f_act_rear, and no single loop)")
+    for_plant = getattr(controller, "realisation_for", None)
+    try:
+        block = controller.realisation() if for_plant is None else for_plant(model)
+    except ValueError as error:
+        raise ValueError(f"controller = {controller!r:.100} cannot be closed around the quarter car's one actuator "
+                         f"({error}); valid: {_QUARTER_CAR_CONTROLLERS}") from None
+    _checks.instance("controller.realisation()", block, LinearModel, "a LinearModel block")
+    unmeasurable = [name for name in block.inputs if name not in model.outputs]
+    if "f_act" not in block.outputs or unmeasurable:
+        raise ValueError(f"controller = {controller!r:.100} measures {block.inputs} and drives {block.outputs}, but "
+                         f"model has the outputs {model.outputs} and the input 'f_act'; valid: "
+                         f"{_QUARTER_CAR_CONTROLLERS}")
+    return block
+
+
+def loop_at_actuator(model: LinearModel, controller: Controller) -> tuple[np.ndarray, ...]:
+    """``(A, B, C, D)`` of G(s), the transfer from the force acting on ``model`` (``f_act`` [N]) to the force
+    ``controller`` demands [N], with the loop cut at the actuator, in track-relative coordinates; L = −G.
+    ``model`` is the open-loop quarter car (one actuator input ``f_act``), ``controller`` one for it: anything else
+    raises ``ValueError`` naming the argument and what is valid."""
+    __tracebackhide__ = True
+    block = _block(model, controller)
+    broken = interconnect(model, rename(block, outputs={"f_act": "f_ctrl"}))
+    keep = np.array([s not in broken.tracks.values() for s in broken.states])
+    if np.abs(broken.A @ broken.lift).max() > 1e-9 * np.abs(broken.A).max():
+        raise ValueError(f"controller = {controller!r:.100} feeds back an absolute displacement: lifting the loop "
+                         "with the track is not an equilibrium, so it has no track-relative loop to cut; valid: a "
+                         "controller of relative displacements and velocities")
+    y, u = broken.output_index("f_ctrl"), broken.inputs.index("f_act")
+    return (broken.A[keep][:, keep], broken.B[keep][:, [u]], broken.C[[y]][:, keep], broken.D[[y]][:, [u]])
+
+
+@dataclass(frozen=True)
+class Margins:
+    """Gain margins ``gain_down`` < 1 < ``gain_up`` (factors on the actuator gain; 0 or inf: stable over the whole
+    scan 1e−4 … 1e4), the phase margin ``phase_deg`` [°, 0 … 180] at the crossover ``crossover_hz`` [Hz] and
+    ``delay_s`` [s], the least actuator delay that destabilises (both ``inf`` if |L| never crosses 1)."""
+
+    gain_down: float
+    gain_up: float
+    phase_deg: float
+    crossover_hz: float
+    delay_s: float
+
+    @property
+    def gain_up_db(self) -> float:
+        """``gain_up`` in dB."""
+        return 20.0 * math.log10(self.gain_up) if math.isfinite(self.gain_up) else math.inf
+
+
+def _stable(A: np.ndarray, B: np.ndarray, C: np.ndarray, D: np.ndarray, k: float) -> bool:
+    loop = 1.0 - k * float(D[0, 0])          # u = k (C x + D u)
+    if abs(loop) < 1e-12:
+        return False
+    closed = A + k * B @ C / loop
+    return bool(stable(np.linalg.eigvals(closed).real, np.abs(closed).max()))
+
+
+def _edge(A, B, C, D, inside: float, outside: float) -> float:
+    for _ in range(60):
+        mid = math.sqrt(inside * outside)
+        if _stable(A, B, C, D, mid):
+            inside = mid
+        else:
+            outside = mid
+    return math.sqrt(inside * outside)
+
+
+@single_threaded
+def margins(model: LinearModel, controller: Controller) -> Margins:
+    """Gain, phase and delay margins of ``controller`` on ``model`` with the loop cut at the actuator (module
+    docstring). Margins are defined for one actuator loop: ``model`` is the open-loop quarter car
+    (:func:`railsusp_nb.quarter_car`, one input ``f_act``) and ``controller`` one for it; a side view (two
+    actuators), a loop already closed or a coach's controller raise ``ValueError`` naming the argument. Raises
+    :class:`railsusp_nb.NotStableError` naming the controller and the eigenvalue if the nominal closed loop is not
+    asymptotically stable."""
+    __tracebackhide__ = True
+    A, B, C, D = loop_at_actuator(model, controller)
+    if not _stable(A, B, C, D, 1.0):
+        loop = 1.0 - float(D[0, 0])
+        poles = np.linalg.eigvals(A + B @ C / loop) if abs(loop) >= 1e-12 else np.array([math.inf])
+        worst = complex(poles[np.argmax(poles.real)])
+        raise NotStableError(f"controller = {controller!r:.100} does not stabilise model: the nominal closed loop has "
+                             f"the eigenvalue {worst:.6g} (real part not below the package's stability margin), so "
+                             "it has no margins; valid: a stabilising controller")
+    grid = np.geomspace(*_K_RANGE, 801)
+    ok = np.array([_stable(A, B, C, D, k) for k in grid])
+    i1 = int(np.searchsorted(grid, 1.0))
+    up = np.flatnonzero(~ok[i1:])
+    down = np.flatnonzero(~ok[:i1][::-1])
+    gain_up = math.inf if up.size == 0 else _edge(A, B, C, D, max(1.0, grid[i1 + up[0] - 1]), grid[i1 + up[0]])
+    gain_down = 0.0 if down.size == 0 else _edge(A, B, C, D, min(1.0, grid[i1 - down[0]]), grid[i1 - 1 - down[0]])
+
+    def loop_gain(w: float) -> complex:
+        return -complex((C @ np.linalg.solve(1j * w * np.eye(A.shape[0]) - A, B))[0, 0] + D[0, 0])
+
+    w = np.geomspace(1e-3, 1e5, 4001)
+    magnitude = np.log(np.abs([loop_gain(x) for x in w]))
+    phase, crossover, delay = math.inf, math.inf, math.inf
+    for j in np.flatnonzero(np.sign(magnitude[:-1]) != np.sign(magnitude[1:])):
+        wc = math.exp(optimize.brentq(lambda x: math.log(abs(loop_gain(math.exp(x)))), math.log(w[j]),
+                                      math.log(w[j + 1]), xtol=1e-12))
+        angle = math.degrees(np.angle(loop_gain(wc)))          # in (−180°, 180°]
+        if 180.0 - abs(angle) < phase:
+            phase, crossover = 180.0 - abs(angle), wc / (2 * math.pi)
+        lag = (angle + 180.0) % 360.0 or 360.0                  # the lag a delay must add to reach −1
+        delay = min(delay, math.radians(lag) / wc)
+    return Margins(gain_down=gain_down, gain_up=gain_up, phase_deg=phase, crossover_hz=crossover, delay_s=delay)
+
+
+@dataclass(frozen=True)
+class ParameterCase(RmsDisplay):
+    """The nominal controller on a plant with body mass ``m_b_factor`` × nominal and air-spring volume stiffness
+    ``k_sz_factor`` × nominal: ``stable`` and the random-track r.m.s. ``acc`` [m/s²], ``defl`` [m], ``force`` [N]
+    (NaN where unstable: read ``stable``)."""
+
+    m_b_factor: float
+    k_sz_factor: float
+    stable: bool
+    acc: float
+    defl: float
+    force: float
+
+
+def _factor_range(params: VehicleParams) -> tuple[float, float]:
+    """The factors on m_b and k_sz that keep both within :data:`railsusp_nb.core.vehicle.params.RANGES`."""
+    (m_lo, m_hi, _), (k_lo, k_hi, _) = RANGES["m_b"], RANGES["k_sz"]
+    return max(m_lo / params.m_b, k_lo / params.k_sz), min(m_hi / params.m_b, k_hi / params.k_sz)
+
+
+@single_threaded
+def parameter_errors(params: VehicleParams, controller: Controller, track: RandomTrack,
+                     factors: object = (0.8, 1.0, 1.2), noise: SensorNoise | None = None) -> list[ParameterCase]:
+    """``controller`` (designed for ``params``) on the quarter car with m_b and k_sz each scaled by every one of
+    ``factors`` (a 1-D array, or a scalar, of factors that keep both parameters within their ranges
+    :data:`railsusp_nb.core.vehicle.params.RANGES`), the controller unchanged; with the sensor ``noise`` if given
+    (:func:`railsusp_nb.core.bound.estimation.noisy_ride_quality`). ``controller`` must be one for the quarter car
+    (one actuator ``f_act``); ``ValueError`` naming it otherwise."""
+    __tracebackhide__ = True
+    _checks.instance("params", params, VehicleParams, "a VehicleParams, e.g. railsusp_nb.MK3")
+    _checks.instance("track", track, RandomTrack, "a RandomTrack, e.g. railsusp_nb.RandomTrack(2.5e-7, 31.0)")
+    if noise is not None:
+        _checks.instance("noise", noise, SensorNoise, "None or a SensorNoise, e.g. railsusp_nb.SensorNoise()")
+    _block(quarter_car(params), controller)
+    f = _checks.array("factors", factors, minimum=0.0, strict=True)
+    low, high = _factor_range(params)
+    if not (low <= f.min() and f.max() <= high):
+        bad = float(f[(f < low) | (f > high)][0])
+        raise ValueError(f"factors holds {bad!r}, out of range; valid range: {low:.3g} to {high:.3g}, the factors "
+                         f"that keep m_b = {params.m_b:g} kg and k_sz = {params.k_sz:g} N/m within their ranges "
+                         f"(m_b {RANGES['m_b'][0]:g} to {RANGES['m_b'][1]:g} kg, k_sz {RANGES['k_sz'][0]:g} to "
+                         f"{RANGES['k_sz'][1]:g} N/m: railsusp_nb.core.vehicle.params.RANGES)")
+    cases = []
+    for fm in f:
+        for fk in f:
+            plant = params.replace(m_b=params.m_b * fm, k_sz=params.k_sz * fk)
+            try:
+                rq = (ride_quality(plant, controller, track) if noise is None
+                      else noisy_ride_quality(plant, controller, track, noise))
+            except NotStableError:
+                cases.append(ParameterCase(float(fm), float(fk), False, math.nan, math.nan, math.nan))
+                continue
+            cases.append(ParameterCase(float(fm), float(fk), True, rq.acc, rq.defl, rq.force))
+    return cases
+
+
+@dataclass(frozen=True)
+class RecoveryRow(RmsDisplay):
+    """An LQG design at one deflection budget with fictitious actuator-noise intensity ``recovery`` [N²·s] in its
+    Kalman filter: multiplier ``q``, nominal r.m.s. ``acc`` [m/s²], ``defl`` [m], ``force`` [N] (sensor noise
+    included), its ``margins``, and over the ±20 % m_b/k_sz grid of :func:`parameter_errors` the number of
+    ``unstable`` cases and the largest r.m.s. acceleration ``worst_acc`` [m/s²] of the stable ones."""
+
+    recovery: float
+    q: float
+    acc: float
+    defl: float
+    force: float
+    margins: Margins
+    unstable: int
+    worst_acc: float
+
+    @property
+    def worst_acc_pct_g(self) -> float:
+        """``worst_acc`` in % of standard gravity."""
+        return 100.0 * self.worst_acc / 9.80665
+
+
+@single_threaded
+def recovery_sweep(params: VehicleParams, track: RandomTrack, defl_rms: float, recoveries: object,
+                   noise: SensorNoise = SensorNoise()) -> list[RecoveryRow]:
+    """Loop-transfer recovery at the plant input (Doyle & Stein 1979): the LQG at ``defl_rms`` [m]
+    (:func:`railsusp_nb.lqg_at_deflection`: its valid range) for each fictitious actuator-noise intensity of
+    ``recoveries`` (a 1-D array or a scalar, 0 … 1e12 N²·s as :class:`railsusp_nb.LQG`'s ``recovery``), its margins
+    and its r.m.s. under ±20 % parameter errors — robustness bought with acceleration."""
+    __tracebackhide__ = True
+    model = quarter_car(params)
+    _checks.instance("noise", noise, SensorNoise, "a SensorNoise, e.g. railsusp_nb.SensorNoise()")
+    values = _checks.array("recoveries", recoveries, minimum=0.0, unit="N^2*s")
+    if values.max() > RECOVERY_MAX:
+        raise ValueError(f"recoveries holds {float(values.max())!r}, out of range; valid range: 0 to "
+                         f"{RECOVERY_MAX:g} N^2*s (railsusp_nb.LQG's recovery)")
+    rows = []
+    for recovery in values:
+        controller = lqg_at_deflection(params, track, defl_rms, noise, float(recovery))
+        rq = noisy_ride_quality(params, controller, track, noise)
+        cases = parameter_errors(params, controller, track, (0.8, 1.0, 1.2), noise)
+        rows.append(RecoveryRow(recovery=float(recovery), q=controller.q, acc=rq.acc, defl=rq.defl, force=rq.force,
+                                margins=margins(model, controller), unstable=sum(not c.stable for c in cases),
+                                worst_acc=max(c.acc for c in cases if c.stable)))
+    return rows

@@ -1,0 +1,18 @@
+"""Controllers and closing the loop: skyhook damping (ideal, practical, with an actuator lag; local at each end of a
+coach), the modal skyhook of a coach, and the linear-quadratic regulator with a cross term.
+
+The room's public face: the rest of the package imports from here, never from its modules.
+"""
+
+from __future__ import annotations
+
+from .skyhook import Controller, Skyhook, close_loop, first_order_lag, actuator_stations, station_law, mirrored_stations
+from .modal import ModalSkyhook
+from .lq import (Signal, LQProblem, Evaluation, InactiveConstraint, lqr_gain, evaluate, solve_multipliers, stable_schur,
+                 covariance, observability_gramian)
+
+__all__ = [
+    "Controller", "Skyhook", "close_loop", "first_order_lag", "actuator_stations", "station_law", "mirrored_stations",
+    "ModalSkyhook", "Signal", "LQProblem", "Evaluation", "InactiveConstraint", "lqr_gain", "evaluate",
+    "solve_multipliers", "stable_schur", "covariance", "observability_gramian",
+]

@@ -1,0 +1,19 @@
+"""Designing the skyhook: the ride quality of a design point (quarter car and coach), the gradient transition, maps
+over gain and cut-off, the trade-off and the best gain by an explicit criterion, the stability limit.
+
+The room's public face: the rest of the package imports from here, never from its modules.
+"""
+
+from __future__ import annotations
+
+from .ride import RideQuality, ride_quality, gradient_peak, SkyhookDesign, skyhook_design
+from .coach_ride import CoachRideQuality, coach_ride_quality, gradient_entry, POSITIONS
+from .maps import SweepResult, sweep, sweep_points
+from .tradeoff import DesignPoint, pareto_front, design_point, best_gain, least_cost, join_cutoffs
+from .stability import stability_limit
+
+__all__ = [
+    "RideQuality", "ride_quality", "gradient_peak", "SkyhookDesign", "skyhook_design", "CoachRideQuality",
+    "coach_ride_quality", "gradient_entry", "POSITIONS", "SweepResult", "sweep", "sweep_points", "DesignPoint",
+    "pareto_front", "design_point", "best_gain", "least_cost", "join_cutoffs", "stability_limit",
+]

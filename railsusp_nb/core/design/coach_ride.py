@@ -1,0 +1,129 @@
+"""Ride quality of a whole coach in side view: the body acceleration at its centre and on the floor above each bogie,
+the secondary deflection and actuator force at each end, exact with the wheelbase delays; and the gradient entry,
+which reaches the front bogie first.
+
+A quarter car has one body point; a coach has a ride at every point of its floor, z̈_c + x θ̈, and its ends ride
+worse than its centre (pitch adds to bounce there). :func:`coach_ride_quality` reports the three points and both
+ends, by the closed form of :mod:`railsusp_nb.core.random.delayed` at the track's speed (no sampling, no Padé).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .. import _checks
+from ..vehicle import CoachParams
+from ..comfort.weighting import _name as _weighting_name
+from ..comfort import weighted_rms
+from ..control import Controller, close_loop
+from ..systems import LinearModel
+from ..vehicle import side_view
+from ..systems import Response, max_time_step, simulate
+from ..random import stationary_rms
+from ..threads import single_threaded
+from ..vehicle import RandomTrack, gradient_velocity, transition_horizon
+from ..units import G_STANDARD
+from ..systems import delay_step, wheelset_delays
+
+__all__ = ["CoachRideQuality", "coach_ride_quality", "gradient_entry", "POSITIONS"]
+
+#: Where a coach's ride is reported: the body acceleration output at each point of the floor.
+POSITIONS = {"centre": "zdd_c", "front": "zdd_front", "rear": "zdd_rear"}
+_ENDS = ("front", "rear")
+
+
+_UNITS = {"%g": lambda x: 100.0 * x / G_STANDARD, "mm": lambda x: 1e3 * x, "kN": lambda x: 1e-3 * x}
+
+
+def _display(name: str, unit: str) -> property:
+    """A read-only property: the SI field ``name`` in the display ``unit`` (as :class:`railsusp_nb.RideQuality`)."""
+    convert = _UNITS[unit]
+    return property(lambda self: convert(getattr(self, name)), doc=f"``{name}`` in {unit}.")
+
+
+@dataclass(frozen=True)
+class CoachRideQuality:
+    """Stationary r.m.s. of a coach on a random track, SI units: body acceleration at the centre and on the floor
+    above each bogie (``acc_centre``, ``acc_front``, ``acc_rear`` [m/s²], weighted by ``weighting`` if it is not
+    ``None``, e.g. ``"Wb"``, EN 12299), secondary deflection at each end (``defl_front``, ``defl_rear`` [m]: body
+    point minus bogie centre) and actuator force at each end (``force_front``, ``force_rear`` [N], 0 for the
+    passive coach). Display units: ``acc_centre_pct_g`` …, ``defl_front_mm`` …, ``force_front_kN`` …"""
+
+    acc_centre: float
+    acc_front: float
+    acc_rear: float
+    defl_front: float
+    defl_rear: float
+    force_front: float
+    force_rear: float
+    weighting: str | None = None
+
+    acc_centre_pct_g = _display("acc_centre", "%g")
+    acc_front_pct_g = _display("acc_front", "%g")
+    acc_rear_pct_g = _display("acc_rear", "%g")
+    defl_front_mm = _display("defl_front", "mm")
+    defl_rear_mm = _display("defl_rear", "mm")
+    force_front_kN = _display("force_front", "kN")
+    force_rear_kN = _display("force_rear", "kN")
+
+    @property
+    def worst(self) -> str:
+        """The position (``"centre"``, ``"front"`` or ``"rear"``) with the largest acceleration."""
+        return max(POSITIONS, key=lambda position: getattr(self, f"acc_{position}"))
+
+
+def _system(params: CoachParams, controller: Controller | None) -> LinearModel:
+    __tracebackhide__ = True
+    _checks.instance("params", params, CoachParams, "a CoachParams, e.g. railsusp_nb.MK3_COACH")
+    if controller is not None:
+        _checks.instance("controller", controller, Controller, "None (passive) or a controller, e.g. "
+                         "railsusp_nb.Skyhook(30e3) or railsusp_nb.ModalSkyhook(30e3, 2e6)")
+    plant = side_view(params)
+    return plant if controller is None else close_loop(plant, controller)
+
+
+@single_threaded
+def coach_ride_quality(params: CoachParams, controller: Controller | None = None,
+                       track: RandomTrack = RandomTrack(), weighting: str | None = None) -> CoachRideQuality:
+    """Ride quality of the coach ``params`` under ``controller`` (``None`` = passive; e.g.
+    :class:`railsusp_nb.Skyhook`, local at each bogie, or :class:`railsusp_nb.ModalSkyhook`) on ``track``, with the
+    wheelbase delays of ``track.speed`` applied exactly (:func:`railsusp_nb.stationary_rms`). ``weighting`` as
+    :func:`railsusp_nb.ride_quality`: the accelerations at the three points weighted, each exactly (the filter in
+    series with that output), deflections and forces never. What :func:`railsusp_nb.ride_quality` returns for a
+    :class:`railsusp_nb.CoachParams`."""
+    __tracebackhide__ = True
+    _checks.instance("track", track, RandomTrack, "a RandomTrack, e.g. railsusp_nb.RandomTrack(2.5e-7, 31.0)")
+    system = _system(params, controller)
+    names = tuple(POSITIONS.values()) + tuple(f"defl_{end}" for end in _ENDS) + tuple(f"f_act_{end}" for end in _ENDS)
+    if weighting is None:
+        rms = stationary_rms(system, track, names)
+    else:
+        weighting = _weighting_name(weighting)
+        rms = stationary_rms(system, track, names[3:])
+        rms.update({name: weighted_rms(system, track, weighting, name) for name in names[:3]})
+    return CoachRideQuality(*(rms[name] for name in names), weighting=weighting)
+
+
+@single_threaded
+def gradient_entry(params: CoachParams, controller: Controller | None = None, track: RandomTrack = RandomTrack(),
+                   gradient: float = 0.01, accel_limit: float = 0.2, horizon: float = 30.0) -> Response:
+    """The coach ``params`` under ``controller`` entering a gradient (:func:`railsusp_nb.gradient_velocity` from
+    t = 0 at the leading wheelset, ``gradient``, ``accel_limit`` [m/s²]) at the speed of ``track`` [m/s], from rest,
+    for at least ``horizon`` [s]: every wheelset meets the transition its delay later, so the front bogie climbs
+    first and the body pitches on the way. ``horizon`` (up to 1 h) must let the last wheelset finish the transition,
+    its delay plus the ramp time |gradient| V / accel_limit (a slow train reaches the gradient with its rear bogie
+    long after the front: :func:`railsusp_nb.core.vehicle.track.transition_horizon`). Simulated exactly
+    (:func:`railsusp_nb.simulate`) on the largest step of at most 10 ms and a tenth of the fastest mode's period on
+    which every delay is whole."""
+    __tracebackhide__ = True
+    _checks.instance("track", track, RandomTrack, "a RandomTrack (its speed is the speed on the gradient)")
+    system = _system(params, controller)
+    horizon = transition_horizon(horizon, gradient, track.speed, accel_limit,
+                                 float(wheelset_delays(system, track.speed).max()))
+    dt = delay_step(system, track.speed, min(0.01, max_time_step(system)))
+    t = dt * np.arange(math.ceil(horizon / dt - 1e-9) + 1)
+    zd_t = gradient_velocity(t, gradient=gradient, speed=track.speed, accel_limit=accel_limit, start=0.0)
+    return simulate(system, t, zd_t, speed=track.speed)

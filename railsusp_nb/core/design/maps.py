@@ -1,0 +1,307 @@
+"""Design sweeps of the skyhook gain and filter cut-off: ride quality and gradient deflection per design point.
+
+:func:`sweep` is vectorised over the design points. Each point's loop is the affine form of
+:func:`railsusp_nb.core.design.ride.skyhook_design`, A(c) = A₀ + c·dA in track-relative coordinates, and is solved
+exactly, in batches, in the eigenvector basis of A (``A = V Λ V⁻¹``, one batched LAPACK call for all points):
+
+* random track: with h = V⁻¹g and r = cV, the Lyapunov solution is diagonal in that basis and
+  σ² = −W Σᵢⱼ (rᵢhᵢ)(r̄ⱼh̄ⱼ)/(λᵢ + λ̄ⱼ) — an n × n sum per point, no n² × n² Kronecker system;
+* gradient transition (:func:`railsusp_nb.gradient_velocity`, the track's speed): the exact zero-order-hold
+  recursion qᵢ[k+1] = μᵢ qᵢ[k] + γᵢ ζ[k] of each mode (μ = e^{λ dt}, γ = (μ − 1)/λ · h), all points at once, for
+  the peak secondary deflection, and −c A⁻¹ g γV for the settled deflection on the climb.
+
+An eigenvector basis is only as good as its condition number: points whose V has cond > 1e6 (nearly repeated
+poles, e.g. a critically damped filter) — where the basis would cost more than 1e-10 of accuracy — are solved one
+by one on the real Schur form instead, as :func:`railsusp_nb.ride_quality` does.
+:func:`sweep_points` computes the same table point by point through the general path (any weighting).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.linalg import lapack
+
+from .. import _checks
+from ..comfort.weighting import _name as _weighting_name
+from ..control import Skyhook, close_loop
+from ..vehicle import quarter_car
+from ..vehicle import VehicleParams
+from ..systems import uniform_step
+from .ride import RIDE_OUTPUTS, gradient_peak, ride_quality, skyhook_design
+from ..random import NotStableError, checked_variances, lyapunov_variances, track_relative
+from ..random import stable as is_stable
+from ..threads import single_threaded
+from ..vehicle import RandomTrack, gradient_velocity, time_grid, transition_horizon
+from ..units import GradientDisplay, RmsDisplay
+
+__all__ = ["SweepResult", "sweep", "sweep_points"]
+
+# cond(V) above which a point leaves the eigenvector basis for the Schur form (rounding grows like cond · eps)
+_COND_LIMIT = 1e6
+# samples per stride of the gradient peak's coarse search
+_STRIDE = 32
+#: The most design points one sweep solves at once (each holds a few n x n complex matrices: 10⁵ points of the
+#: 8-state loop take about 0.5 GB together; a larger map is several sweeps joined with join_cutoffs).
+MAX_POINTS = 100_000
+
+
+@dataclass(frozen=True)
+class SweepResult(RmsDisplay, GradientDisplay):
+    """One row per design point (c_sky varies slowest), SI units. ``fc`` is NaN for the ideal law.
+
+    ``acc``, ``defl``, ``force``: random-track r.m.s. [m/s², m, N]; ``gradient_peak``: largest |z_v − z_b| [m]
+    on the gradient transition; ``gradient_settled``: z_v − z_b [m] on the climb once the transition is over.
+    ``stable`` is False where the closed loop is not asymptotically stable (a high gain with a high cut-off can
+    destabilise the practical law); those rows hold NaN, not numbers."""
+
+    c_sky: np.ndarray
+    fc: np.ndarray
+    zeta: float
+    acc: np.ndarray
+    defl: np.ndarray
+    force: np.ndarray
+    gradient_peak: np.ndarray
+    gradient_settled: np.ndarray
+    stable: np.ndarray
+    shape: tuple[int, int]
+
+    def __post_init__(self) -> None:
+        __tracebackhide__ = True
+        shape = _checks.sequence("shape", self.shape, "(number of gains, number of cut-offs)")
+        if len(shape) != 2:
+            raise ValueError(f"shape = {self.shape!r} is not (number of gains, number of cut-offs)")
+        rows, columns = (_checks.integer(f"shape[{k}]", n, minimum=1) for k, n in enumerate(shape))
+        object.__setattr__(self, "shape", (rows, columns))
+        object.__setattr__(self, "zeta", _checks.within("zeta", self.zeta, 0.05, 10.0))
+        stable = np.asarray(self.stable)
+        if stable.dtype != bool or stable.shape != (rows * columns,):
+            raise ValueError(f"stable must be {rows * columns} booleans, one per design point of shape {self.shape}")
+        for name in ("c_sky", "fc", "acc", "defl", "force", "gradient_peak", "gradient_settled"):
+            values = _checks.array(name, getattr(self, name), nan=True, unit="(NaN only where a row is unstable)")
+            if values.shape != stable.shape:
+                raise ValueError(f"{name} has {values.size} rows; valid: {stable.size}, one per design point")
+            # NaN marks an unstable row (and fc of the ideal law); a stable row's figures are numbers
+            if name not in ("c_sky", "fc") and np.isnan(values[stable]).any():
+                raise ValueError(f"{name} holds NaN in a stable row; valid: numbers where stable is True")
+            object.__setattr__(self, name, values)
+        if np.isnan(self.c_sky).any() or np.any(self.c_sky < 0.0):
+            raise ValueError("c_sky holds NaN or a negative gain; valid: finite gains >= 0 N*s/m")
+
+    def grid(self, name: str) -> np.ndarray:
+        """Column ``name`` as a (len(c_sky), len(fc)) array, for maps and contours."""
+        __tracebackhide__ = True
+        names = ("c_sky", "fc", "acc", "defl", "force", "gradient_peak", "gradient_settled", "stable", "acc_pct_g",
+                 "defl_mm", "force_kN", "gradient_peak_mm", "gradient_settled_mm")
+        if name not in names:
+            raise ValueError(f"name = {name!r} is not a column of the sweep; valid: {names}")
+        return np.asarray(getattr(self, name)).reshape(self.shape)
+
+
+def _design_args(params: object, track: object, c_sky: object, fc: object, zeta: object,
+                 actuator_hz: object) -> tuple[np.ndarray, list[float | None]]:
+    __tracebackhide__ = True
+    _checks.instance("params", params, VehicleParams, "a VehicleParams, e.g. railsusp_nb.MK3")
+    _checks.instance("track", track, RandomTrack, "a RandomTrack, e.g. railsusp_nb.RandomTrack(2.5e-7, 31.0)")
+    gains = _checks.array("c_sky", c_sky, minimum=0.0, unit="N*s/m")
+    cutoffs = [None] if fc is None else [float(f) for f in _checks.array("fc", fc, minimum=0.0, strict=True,
+                                                                           unit="Hz (or None: the ideal law)")]
+    # the extremes validate every design point: zeta, actuator_hz and the ranges of c_sky and fc
+    for c in (gains.min(), gains.max()):
+        for f in {min(cutoffs), max(cutoffs)} if fc is not None else (None,):
+            Skyhook(float(c), f, zeta, actuator_hz)
+    return gains, cutoffs
+
+
+@single_threaded
+def sweep(params: VehicleParams, track: RandomTrack, c_sky: object, fc: object = None, zeta: float = 0.7,
+          actuator_hz: float | None = None, gradient: float = 0.01, accel_limit: float = 0.2,
+          horizon: float = 30.0) -> SweepResult:
+    """Ride quality and gradient deflection of ``Skyhook(c, f, zeta, actuator_hz)`` for every ``c`` in ``c_sky``
+    [N·s/m] and every ``f`` in ``fc`` [Hz] (``fc=None``: the ideal law), on ``track`` and on the gradient
+    transition (``gradient``, ``accel_limit`` [m/s²], at ``track.speed``) simulated for ``horizon`` [s]. The
+    actuator lag sits after the gain, so the loop stays affine in c_sky. (Comfort-weighted sweeps:
+    :func:`sweep_points`.)
+
+    Raises ``TypeError``/``ValueError`` for bad arguments. Design points whose closed loop is not asymptotically
+    stable are reported with ``stable`` False and NaN values (a map shows the stability boundary instead of
+    failing); the test of stability is the package's one (:data:`railsusp_nb.core.random.stationary.STABILITY_MARGIN`),
+    so a point is stable here exactly when :func:`railsusp_nb.close_loop` accepts it.
+
+    >>> import numpy as np, railsusp_nb as rs
+    >>> result = rs.sweep(rs.MK3, rs.RandomTrack(2.5e-7, 31.0), c_sky=[0.0, 30e3], fc=[0.1])
+    >>> result.acc_pct_g.round(3).tolist()
+    [1.201, 0.878]
+    """
+    __tracebackhide__ = True
+    gains, cutoffs = _design_args(params, track, c_sky, fc, zeta, actuator_hz)
+    if gains.size * len(cutoffs) > MAX_POINTS:
+        raise ValueError(f"c_sky ({gains.size} gains) x fc ({len(cutoffs)} cut-offs) makes "
+                         f"{gains.size * len(cutoffs)} design points; valid: at most {MAX_POINTS} per sweep (split the "
+                         "cut-offs over several sweeps and railsusp_nb.join_cutoffs them)")
+    gradient = _checks.non_zero("gradient", gradient, 0.1)
+    accel_limit = _checks.positive("accel_limit", accel_limit, "m/s^2")
+    horizon = transition_horizon(horizon, gradient, track.speed, accel_limit)
+    designs = [skyhook_design(params, f, zeta, actuator_hz) for f in cutoffs]
+    # every design point, c-major: (c_0, f_0), (c_0, f_1), ...
+    c = np.repeat(gains, len(cutoffs))
+
+    def affine(zero: str, slope: str) -> np.ndarray:
+        base = np.stack([getattr(d, zero) for d in designs])        # one per cut-off
+        step = np.stack([getattr(d, slope) for d in designs])
+        shape = (gains.size, len(cutoffs)) + base.shape[1:]
+        grid = base[None] + gains.reshape(-1, 1, *([1] * (base.ndim - 1))) * step[None]
+        return grid.reshape(-1, *base.shape[1:]) if grid.shape == shape else grid
+
+    A, g, C = affine("A0", "dA"), affine("g0", "dg"), affine("C0", "dC")
+
+    values, V = np.linalg.eig(A)
+    stable = is_stable(values.real, np.abs(A).max(axis=(1, 2)))
+    rms = np.full((A.shape[0], len(RIDE_OUTPUTS)), np.nan)
+    settled, peak = np.full(A.shape[0], np.nan), np.full(A.shape[0], np.nan)
+    if stable.any():
+        s = np.flatnonzero(stable)
+        variances, Vinv = _eigen_variances(values[s], V[s], g[s], C[s], track.intensity)
+        rms[s] = np.sqrt(variances)
+        climb = gradient * track.speed
+        settled[s] = -np.einsum("bi,bi->b", C[s, 1], np.linalg.solve(A[s], g[s][..., None])[..., 0]) * climb
+        t = _gradient_time(float(np.abs(values[s]).max()), horizon)
+        zeta_t = gradient_velocity(t, gradient=gradient, speed=track.speed, accel_limit=accel_limit, start=0.0)
+        peak[s] = _gradient_peaks(values[s], V[s], Vinv, g[s], C[s, 1], zeta_t, uniform_step(t))
+    fc_column = np.array([np.nan if f is None else f for f in cutoffs])
+    return SweepResult(
+        c_sky=c, fc=np.tile(fc_column, gains.size), zeta=float(zeta),
+        acc=rms[:, 0], defl=rms[:, 1], force=rms[:, 2], gradient_peak=peak, gradient_settled=settled,
+        stable=stable, shape=(gains.size, len(cutoffs)))
+
+
+def _gradient_time(fastest: float, horizon: float) -> np.ndarray:
+    """The grid of :func:`railsusp_nb.core.design.ride.gradient_grid` for the fastest |λ| of the batch."""
+    limit = math.inf if fastest == 0.0 else 0.1 * 2 * math.pi / fastest
+    return time_grid(horizon, horizon / math.ceil(horizon / min(0.01, limit)))
+
+
+def _no_sorting(*_: float) -> None:
+    """dgees' eigenvalue-selection callback, unused."""
+
+
+def _eigen_variances(values: np.ndarray, V: np.ndarray, g: np.ndarray, C: np.ndarray, intensity: float
+                     ) -> tuple[np.ndarray, np.ndarray]:
+    """Variances of the rows of ``C`` per point (module docstring), and V⁻¹; points with an ill-conditioned V are
+    solved on their Schur form."""
+    Vinv = np.linalg.inv(V)
+    h = np.einsum("bij,bj->bi", Vinv, g)
+    u = np.einsum("bri,bi->bri", C @ V, h)
+    K = 1.0 / (values[:, :, None] + values[:, None, :].conj())
+    variances = -intensity * np.einsum("bri,bij,brj->br", u, K, u.conj()).real
+    if np.any(variances <= 0.0):
+        size = intensity * np.einsum("bri,bij,brj->br", np.abs(u), np.abs(K), np.abs(u))
+        variances = checked_variances(variances, size)
+    cond = np.linalg.norm(V, axis=(1, 2)) * np.linalg.norm(Vinv, axis=(1, 2))
+    for b in np.flatnonzero(cond > _COND_LIMIT):
+        A = (V[b] * values[b]) @ Vinv[b]
+        T, _, _, _, Z, _, _ = lapack.dgees(_no_sorting, np.ascontiguousarray(A.real))
+        variances[b] = lyapunov_variances(T, Z, g[b], C[b], intensity)
+    return variances, Vinv
+
+
+def _gradient_peaks(values: np.ndarray, V: np.ndarray, Vinv: np.ndarray, g: np.ndarray, c: np.ndarray,
+                    zeta: np.ndarray, dt: float) -> np.ndarray:
+    """Largest |c x[k]|, k = 1 … N−1, of ``x' = A x + g ζ`` (from rest, ζ held over each step ``dt``) per point:
+    the exact zero-order-hold recursion in the eigenvector basis, qᵢ[k+1] = μᵢ qᵢ[k] + γᵢ ζ[k], every point and
+    mode at once.
+
+    Once the input has reached its constant climb value v (index K), the recursion has a closed form,
+    q[K+m] = q_ss + μᵐ (q[K] − q_ss) with q_ss = −h v/λ, so c x[K+m] = y_ss + Re Σᵢ dᵢ μᵢᵐ. Its largest magnitude over
+    the grid is found exactly without visiting every sample: on a coarse grid every ``_STRIDE`` samples, and
+    inside a stride only where the bound |y[m]| + Σᵢ |dᵢ μᵢᵐ| maxₗ |μᵢˡ − 1| could beat the largest value found."""
+    mu = np.exp(values * dt)
+    h = np.einsum("bij,bj->bi", Vinv, g)
+    gamma = np.expm1(values * dt) / values * h        # expm1: μ − 1 without cancellation for slow modes
+    r = np.einsum("bi,bij->bj", c, V)
+    constant = np.flatnonzero(zeta != zeta[-1])
+    K = 0 if constant.size == 0 else int(constant[-1]) + 1     # zeta[k] == zeta[-1] for every k >= K
+    # p = r ∘ q, the modes' shares of the output: c x = Re Σᵢ pᵢ, and p obeys the same recursion with r ∘ γ
+    p = np.zeros_like(mu)
+    drive = r * gamma
+    step = np.empty_like(p)
+    peak = np.zeros(values.shape[0])
+    for z in zeta[:K]:                                 # the ramp: q[1] … q[K]
+        p *= mu
+        np.multiply(drive, z, out=step)
+        p += step
+        np.maximum(peak, np.abs(p.real.sum(axis=1)), out=peak)
+    M = zeta.size - K                                  # samples q[K] … q[N−1] left
+    if M <= 1:
+        return peak
+    p_ss = -zeta[-1] * r * h / values
+    y_ss = p_ss.real.sum(axis=1)
+    d = p - p_ss
+    stride = min(_STRIDE, M)
+    power_step = np.exp(values * (dt * stride))
+    within = np.exp(values[:, :, None] * (dt * np.arange(stride)))          # μ^l, l < stride
+    spread = np.abs(within - 1.0).max(axis=2)                               # max_l |μ^l − 1|
+    starts = np.arange(0, M, stride)
+    coarse = np.empty((values.shape[0], starts.size))
+    bound = np.empty_like(coarse)
+    term = d.copy()                                   # d μ^m at the coarse point m
+    size = np.abs(d) * spread                         # |d μ^m| max_l |μ^l − 1|, decaying with |μ|^m
+    decay = np.abs(power_step)
+    for i in range(starts.size):
+        coarse[:, i] = np.abs(y_ss + term.real.sum(axis=1))
+        bound[:, i] = size.sum(axis=1)
+        term *= power_step
+        size *= decay
+    np.maximum(peak, coarse.max(axis=1), out=peak)
+    b_idx, s_idx = np.nonzero(coarse + bound > peak[:, None])
+    for chunk in range(0, b_idx.size, 4096):           # refine the few strides the bound cannot exclude
+        bb, ss = b_idx[chunk:chunk + 4096], s_idx[chunk:chunk + 4096]
+        at = d[bb] * np.exp(values[bb] * (dt * starts[ss])[:, None])
+        samples = np.abs(y_ss[bb, None] + np.einsum("ci,cil->cl", at, within[bb]).real)
+        # the last stride may be shorter than the others
+        samples[starts[ss][:, None] + np.arange(stride)[None, :] >= M] = 0.0
+        np.maximum.at(peak, bb, samples.max(axis=1))
+    return peak
+
+
+@single_threaded
+def sweep_points(params: VehicleParams, track: RandomTrack, c_sky: object, fc: object = None, zeta: float = 0.7,
+                 actuator_hz: float | None = None, weighting: str | None = None, gradient: float = 0.01,
+                 accel_limit: float = 0.2, horizon: float = 30.0) -> SweepResult:
+    """What :func:`sweep` computes — for ``Skyhook(c, f, zeta, actuator_hz)`` at every ``c`` in ``c_sky`` [N·s/m]
+    and ``f`` in ``fc`` [Hz] (``None``: the ideal law), random-track r.m.s. and gradient figures — but **point by
+    point** (:func:`railsusp_nb.ride_quality`, :func:`railsusp_nb.gradient_peak`), so that it takes a comfort
+    ``weighting`` of the acceleration column (e.g. ``"Wb"``). The result is a :class:`SweepResult` (c_sky varies
+    slowest; unstable points ``stable`` False with NaN figures), so :mod:`railsusp_nb.core.design.tradeoff`'s rules
+    apply to it unchanged. Milliseconds per point: for tens to hundreds of points.
+
+    ``gradient_settled`` is the exact settled deflection on the climb, −c A⁻¹ g γV in track-relative coordinates, as
+    in ``sweep``. Raises ``TypeError``/``ValueError`` for bad arguments."""
+    __tracebackhide__ = True
+    gains, cutoffs = _design_args(params, track, c_sky, fc, zeta, actuator_hz)
+    if weighting is not None:
+        weighting = _weighting_name(weighting)
+    gradient = _checks.non_zero("gradient", gradient, 0.1)
+    accel_limit = _checks.positive("accel_limit", accel_limit, "m/s^2")
+    horizon = transition_horizon(horizon, gradient, track.speed, accel_limit)
+    rows = []
+    for c in gains:
+        for f in cutoffs:
+            controller = Skyhook(float(c), f, zeta, actuator_hz=actuator_hz)
+            try:
+                system = close_loop(quarter_car(params), controller)
+            except NotStableError:
+                rows.append((False, *([math.nan] * 5)))
+                continue
+            rq = ride_quality(params, controller, track, weighting)
+            rel = track_relative(system)
+            settled = -float(rel.C[rel.outputs.index("defl")] @ np.linalg.solve(rel.A, rel.g)) * gradient * track.speed
+            peak = gradient_peak(params, controller, track, gradient, accel_limit, horizon)
+            rows.append((True, rq.acc, rq.defl, rq.force, peak, settled))
+    table = np.array(rows, dtype=float)
+    return SweepResult(c_sky=np.repeat(gains, len(cutoffs)),
+                       fc=np.tile([math.nan if f is None else f for f in cutoffs], gains.size), zeta=float(zeta),
+                       acc=table[:, 1], defl=table[:, 2], force=table[:, 3], gradient_peak=table[:, 4],
+                       gradient_settled=table[:, 5], stable=table[:, 0].astype(bool), shape=(gains.size, len(cutoffs)))

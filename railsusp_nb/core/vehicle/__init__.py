@@ -1,0 +1,21 @@
+"""The vehicles and what they run on: the paper's parameters and the coaches', the models built from the generated
+derivation (quarter car, side view), a coach's geometric filters, and the track inputs (step, gradient, random
+track).
+
+The room's public face: the rest of the package imports from here, never from its modules.
+"""
+
+from __future__ import annotations
+
+from .params import VehicleParams, MK3, RANGES
+from .coach_params import (CoachParams, coach_from_quarter_car, MK3_COACH, MANCHESTER_BENCHMARK, COACH_RANGES,
+                           AIR_SPRING, SIMPLE_SECONDARY)
+from .models import quarter_car, side_view
+from .geometry import geometric_filters
+from .track import step_velocity, gradient_velocity, transition_horizon, RandomTrack, time_grid, MAX_SPEED, MAX_SAMPLES
+
+__all__ = [
+    "VehicleParams", "MK3", "RANGES", "CoachParams", "coach_from_quarter_car", "MK3_COACH", "MANCHESTER_BENCHMARK",
+    "COACH_RANGES", "AIR_SPRING", "SIMPLE_SECONDARY", "quarter_car", "side_view", "geometric_filters", "step_velocity",
+    "gradient_velocity", "transition_horizon", "RandomTrack", "time_grid", "MAX_SPEED", "MAX_SAMPLES",
+]
