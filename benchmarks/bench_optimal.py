@@ -23,9 +23,9 @@ from scipy import linalg, optimize
 
 import railsusp_nb as rs
 from _timing import baseline_seconds, median_seconds, threads_row
-from railsusp_nb.core.control import evaluate
-from railsusp_nb.core.bound.optimal import _start
 from railsusp_nb.core.bound import h2_problem
+from railsusp_nb.core.bound.optimal import _start
+from railsusp_nb.core.control import evaluate
 from railsusp_nb.core.threads import single_threaded
 
 TRACK = rs.RandomTrack(2.5e-7, 31.0)

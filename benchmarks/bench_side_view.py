@@ -29,8 +29,7 @@ from scipy import signal
 
 import railsusp_nb as rs
 from _timing import baseline_seconds, median_seconds, output_product_seconds, threads_row
-from railsusp_nb.core.random import spectral_variances
-from railsusp_nb.core.random import delayed_relative
+from railsusp_nb.core.random import delayed_relative, spectral_variances
 from railsusp_nb.core.systems import wheelset_delays, whole_sample_shifts
 from railsusp_nb.present.coach_widgets import CoachPanel
 

@@ -29,27 +29,27 @@ below it (import-linter contracts in pyproject.toml, checked by a test):
   (``from railsusp_nb.present import plots, widgets``).
 """
 
-from .core.systems import (LinearModel, Mode, ROLES, Response, delay_step, feedback, frequency_response, interconnect,
-                           modes, series, simulate, track_response)
-from .core.vehicle import (CoachParams, MANCHESTER_BENCHMARK, MK3, MK3_COACH, RandomTrack, VehicleParams,
-                           geometric_filters, gradient_velocity, quarter_car, side_view, step_velocity, time_grid)
-from .core.random import (NotStableError, SimulatedRms, output_psd, pade_lesson, rms_from_psd, rms_from_simulation,
-                          stationary_rms, track_relative)
-from .core.control import Controller, ModalSkyhook, Skyhook, close_loop
-from .core.comfort import (ComfortReport, ComfortSeries, EXAMPLE_RIDE, GainErrorTable, MeanComfort, Recording,
-                           WEIGHTINGS, Weighting, comfort_report, comfort_series, evaluated_band, gain_error_table,
-                           mean_comfort, read_recording, recording_from_response, sperling_gain, sperling_index,
-                           sperling_index_from_psd, sperling_index_sampled, weight_signal, weighted_rms,
-                           weighted_system, weighting_filter, weighting_gain, write_recording)
-from .core.design import (CoachRideQuality, DesignPoint, RideQuality, SweepResult, best_gain, design_point,
-                          gradient_entry, gradient_peak, join_cutoffs, least_cost, pareto_front, ride_quality,
-                          stability_limit, sweep, sweep_points)
-from .core.bound import (Bound, BoundFront, Headline, LQG, Margins, NoiseSweep, ParameterCase, RecoveryRow, SensorNoise,
+from .core.bound import (LQG, Bound, BoundFront, Headline, Margins, NoiseSweep, ParameterCase, RecoveryRow, SensorNoise,
                          SkyhookFront, StateFeedback, bound_front, gradient_bound, gradient_settled, h2_bound, headline,
                          least_deflection, lqg_at_deflection, margins, noise_sweep, noisy_ride_quality, noisy_rms,
                          parameter_errors, recovery_sweep, simulate_with_noise, skyhook_front, skyhook_fronts,
                          with_sensor_noise)
+from .core.comfort import (EXAMPLE_RIDE, WEIGHTINGS, ComfortReport, ComfortSeries, GainErrorTable, MeanComfort,
+                           Recording, Weighting, comfort_report, comfort_series, evaluated_band, gain_error_table,
+                           mean_comfort, read_recording, recording_from_response, sperling_gain, sperling_index,
+                           sperling_index_from_psd, sperling_index_sampled, weight_signal, weighted_rms,
+                           weighted_system, weighting_filter, weighting_gain, write_recording)
+from .core.control import Controller, ModalSkyhook, Skyhook, close_loop
+from .core.design import (CoachRideQuality, DesignPoint, RideQuality, SweepResult, best_gain, design_point,
+                          gradient_entry, gradient_peak, join_cutoffs, least_cost, pareto_front, ride_quality,
+                          stability_limit, sweep, sweep_points)
+from .core.random import (NotStableError, SimulatedRms, output_psd, pade_lesson, rms_from_psd, rms_from_simulation,
+                          stationary_rms, track_relative)
+from .core.systems import (ROLES, LinearModel, Mode, Response, delay_step, feedback, frequency_response, interconnect,
+                           modes, series, simulate, track_response)
 from .core.units import G_STANDARD
+from .core.vehicle import (MANCHESTER_BENCHMARK, MK3, MK3_COACH, CoachParams, RandomTrack, VehicleParams,
+                           geometric_filters, gradient_velocity, quarter_car, side_view, step_velocity, time_grid)
 from .present.report import text_table
 
 __all__ = [

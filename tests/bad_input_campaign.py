@@ -2184,7 +2184,7 @@ refuse("track_relative", "system=None", lambda: TRL(None), "system")
 # ------------------------------------------------------------------------------ 14. exercises.check
 import contextlib  # noqa: E402
 import io  # noqa: E402
-from railsusp_nb import exercises as _ex  # noqa: E402
+from railsusp_nb import exercises as _ex
 
 
 def _check(key, answer):

@@ -11,8 +11,8 @@ import numpy as np
 import pytest
 
 import railsusp_nb as rs
-from railsusp_nb.core.control import InactiveConstraint, evaluate
 from railsusp_nb.core.bound import Q_RANGE, h2_problem
+from railsusp_nb.core.control import InactiveConstraint, evaluate
 
 TRACK = rs.RandomTrack(2.5e-7, 31.0)
 PASSIVE = rs.ride_quality(rs.MK3, None, TRACK)

@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 from scipy import integrate
 
-from railsusp_nb import (MK3, RandomTrack, Skyhook, close_loop, modes, output_psd, quarter_car, ride_quality,
-                         simulate, stationary_rms, time_grid)
+from railsusp_nb import (MK3, RandomTrack, Skyhook, close_loop, modes, output_psd, quarter_car, ride_quality, simulate,
+                         stationary_rms, time_grid)
 from railsusp_nb.core.comfort import (ISO_2631_1_TABLE_3, ISO_8041_AT_100_RAD_S, WEIGHTINGS, comfort_series,
                                       sperling_gain, sperling_index, sperling_index_from_psd, weight_signal,
                                       weighted_rms, weighted_system, weighting_filter, weighting_gain)

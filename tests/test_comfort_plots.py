@@ -12,7 +12,7 @@ import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
 import railsusp_nb as rs  # noqa: E402
-from railsusp_nb.present.comfort_plots import plot_comfort_report, plot_gain_errors  # noqa: E402
+from railsusp_nb.present.comfort_plots import plot_comfort_report, plot_gain_errors
 
 REPORT = rs.comfort_report(rs.read_recording(rs.EXAMPLE_RIDE, units="m/s^2"))
 

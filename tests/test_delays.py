@@ -8,9 +8,8 @@ import pytest
 from scipy import linalg
 
 import railsusp_nb as rs
-from railsusp_nb.core.random import impulse_terms
-from railsusp_nb.core.random import exact_factors, spectral_variances, spectrum, transfer
-from railsusp_nb.core.random import delayed_relative
+from railsusp_nb.core.random import (delayed_relative, exact_factors, impulse_terms, spectral_variances, spectrum,
+                                     transfer)
 from railsusp_nb.core.systems import delay_step, wheelset_delays, whole_sample_shifts
 
 TRACK31, TRACK55 = rs.RandomTrack(2.5e-7, 31.0), rs.RandomTrack(2.5e-7, 55.0)

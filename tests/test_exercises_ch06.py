@@ -6,10 +6,8 @@ import math
 import numpy as np
 import pytest
 
-from railsusp_nb import MK3, RandomTrack, Skyhook, modes, quarter_car, ride_quality
-from railsusp_nb import paper
-from railsusp_nb.exercises import EXERCISES, _framework, grade
-from railsusp_nb.exercises import ch06
+from railsusp_nb import MK3, RandomTrack, Skyhook, modes, paper, quarter_car, ride_quality
+from railsusp_nb.exercises import EXERCISES, _framework, ch06, grade
 
 # every chapter's exercises, not only this one's: grade() fills the registry itself only while it is empty, and
 # other test modules in this process may rely on that

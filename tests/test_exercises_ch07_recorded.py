@@ -8,8 +8,7 @@ import math
 import pytest
 
 import railsusp_nb as rs
-from railsusp_nb.exercises import EXERCISES, grade
-from railsusp_nb.exercises import ch07_recorded as ex
+from railsusp_nb.exercises import EXERCISES, ch07_recorded as ex, grade
 
 
 def _by_hand() -> float:

@@ -7,9 +7,8 @@ import numpy as np
 import pytest
 
 import railsusp_nb as rs
-from railsusp_nb.core.random import spectrum, transfer
-from railsusp_nb.core.random import pade_coefficients, pade_factors, pade_realisation, pade_variances
-from railsusp_nb.core.random import delayed_relative
+from railsusp_nb.core.random import (delayed_relative, pade_coefficients, pade_factors, pade_realisation,
+                                     pade_variances, spectrum, transfer)
 from railsusp_nb.core.systems import wheelset_delays
 
 TRACK = rs.RandomTrack(2.5e-7, 31.0)

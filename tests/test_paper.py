@@ -8,9 +8,9 @@ import pytest
 import sympy as sp
 from scipy import optimize
 
-from railsusp_nb import (MK3, G_STANDARD, NotStableError, RandomTrack, Skyhook, close_loop, frequency_response, modes,
-                         quarter_car, ride_quality, rms_from_psd, simulate, stability_limit, stationary_rms, time_grid)
-from railsusp_nb import paper
+from railsusp_nb import (G_STANDARD, MK3, NotStableError, RandomTrack, Skyhook, close_loop, frequency_response, modes,
+                         paper, quarter_car, ride_quality, rms_from_psd, simulate, stability_limit, stationary_rms,
+                         time_grid)
 from railsusp_nb.symbolic import errata
 
 TRACK = RandomTrack(2.5e-7, 31.0)

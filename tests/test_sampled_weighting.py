@@ -13,10 +13,9 @@ import pytest
 from scipy import integrate, interpolate, ndimage, signal
 
 import railsusp_nb as rs
-from railsusp_nb.core.comfort import weighting as comfort, weighting_error as we
-from railsusp_nb.core.comfort import weighting_filter
+from railsusp_nb.core.comfort import (BAND_LOW_HZ, F_TOP_RATIO, weighting as comfort, weighting_error as we,
+                                      weighting_filter)
 from railsusp_nb.core.systems import zoh_filter
-from railsusp_nb.core.comfort import BAND_LOW_HZ, F_TOP_RATIO
 
 RATES = (100.0, 200.0, 500.0, 1000.0)
 TRACK = rs.RandomTrack(2.5e-7, 31.0)
@@ -206,7 +205,7 @@ def test_recursion_against_a_plain_state_space_loop_near_z_equal_1():
     rng = np.random.default_rng(5)
     u = np.cumsum(rng.normal(size=20_000)) * 1e-2
     y = rs.weight_signal(u, fs=fs, weighting="Wb")
-    held = comfort._held("Wb", 1 / fs, "quintic spline")
+    held = comfort.held_weighting("Wb", 1 / fs, "quintic spline")
     A, B, C, phi, gamma = held.A, held.B, held.C, held.phi, held.gamma
     c = ndimage.spline_filter1d(u, order=5, mode="mirror")
     padded = np.concatenate([c[2:0:-1], c, c[-2:-5:-1]])             # c[-k] = c[k], c[n-1+k] = c[n-1-k]

@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 import railsusp_nb as rs
-from railsusp_nb.core.vehicle import COACH_RANGES, coach_from_quarter_car
 from railsusp_nb.core.systems import interconnect, rename, with_outputs
+from railsusp_nb.core.vehicle import COACH_RANGES, coach_from_quarter_car
 from railsusp_nb.symbolic import derive
 from railsusp_nb.symbolic.network import SIDE_VIEW, SIDE_VIEW_SIMPLE
 

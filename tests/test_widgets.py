@@ -14,7 +14,7 @@ from IPython.core.ultratb import VerboseTB
 import railsusp_nb as rs
 from railsusp_nb import MK3, NotStableError, RandomTrack, Skyhook, close_loop, modes, quarter_car, ride_quality, sweep
 from railsusp_nb.core.systems import max_time_step
-from railsusp_nb.present import site, widgets
+from railsusp_nb.present import panels, site, widgets
 from railsusp_nb.present.widgets import (PLACEHOLDER, SkyhookPanel, TradeoffPanel, bandwidth_slider, cutoff_slider,
                                          damping_slider, gain_slider)
 
@@ -78,7 +78,7 @@ def test_a_slider_refuses_a_value_outside_its_range(make, value):
 def test_every_control_of_a_panel_has_one_label_width_so_the_tracks_line_up(actuator_panel):
     widths = {control.style.description_width for control in actuator_panel.controls}
     assert len(widths) == 1 and widths != {""}
-    assert {control.layout.width for control in actuator_panel.controls} == {widgets._CONTROL_WIDTH}
+    assert {control.layout.width for control in actuator_panel.controls} == {panels.CONTROL_WIDTH}
 
 
 # --- the skyhook panel ---------------------------------------------------------------------------------------------

@@ -27,12 +27,9 @@ from pathlib import Path
 
 import numpy as np
 
-from ..core.vehicle import quarter_car
-from ..core.vehicle import MK3
-from ..core.comfort import comfort_report
-from ..core.comfort import EXAMPLE_RIDE, Recording, read_recording, write_recording
+from ..core.comfort import EXAMPLE_RIDE, Recording, comfort_report, read_recording, write_recording
 from ..core.systems import simulate
-from ..core.vehicle import RandomTrack, time_grid
+from ..core.vehicle import MK3, RandomTrack, quarter_car, time_grid
 
 __all__ = ["FS", "DURATION", "SEED_TRACK", "SEED_HORIZONTAL", "TRACK", "HORIZONTAL", "example", "write", "main"]
 

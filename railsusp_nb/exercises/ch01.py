@@ -9,8 +9,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 from ..core.systems import Mode, frequency_response, modes
-from ..core.vehicle import quarter_car
-from ..core.vehicle import MK3, VehicleParams
+from ..core.vehicle import MK3, VehicleParams, quarter_car
 from ._framework import Exercise, register
 
 __all__ = ["bogie_midpoint_coefficient", "body_mode", "isolation_onset_hz", "orifice_damping_trend"]

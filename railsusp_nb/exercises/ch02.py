@@ -8,12 +8,9 @@ import math
 
 import numpy as np
 
-from ..core.systems import modes
 from ..core.control import Skyhook, close_loop
-from ..core.vehicle import quarter_car
-from ..core.vehicle import MK3
-from ..core.systems import simulate
-from ..core.vehicle import gradient_velocity, step_velocity, time_grid
+from ..core.systems import modes, simulate
+from ..core.vehicle import MK3, gradient_velocity, quarter_car, step_velocity, time_grid
 from ..paper.printed import PAPER_OPERATING_POINT as OP
 from ._framework import Exercise, register
 

@@ -6,9 +6,8 @@ from __future__ import annotations
 
 import math
 
-from ..core.vehicle import MK3
 from ..core.design import ride_quality
-from ..core.vehicle import RandomTrack
+from ..core.vehicle import MK3, RandomTrack
 from ..paper.printed import PAPER_OPERATING_POINT as OP
 from ._framework import Exercise, register
 

@@ -6,13 +6,11 @@ from __future__ import annotations
 
 from scipy.optimize import brentq
 
-from ..core.systems import modes
 from ..core.control import Skyhook, close_loop
-from ..core.vehicle import quarter_car
-from ..core.vehicle import MK3
 from ..core.design import stability_limit
 from ..core.random import stationary_rms
-from ..core.vehicle import RandomTrack
+from ..core.systems import modes
+from ..core.vehicle import MK3, RandomTrack, quarter_car
 from ..paper.printed import PAPER_OPERATING_POINT as POINT
 from ._framework import Exercise, register
 

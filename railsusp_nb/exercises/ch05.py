@@ -8,11 +8,8 @@ import numpy as np
 from scipy.optimize import minimize_scalar
 
 from ..core.control import Skyhook
-from ..core.vehicle import MK3
-from ..core.design import ride_quality
-from ..core.design import sweep
-from ..core.vehicle import RandomTrack
-from ..core.design import best_gain, design_point
+from ..core.design import best_gain, design_point, ride_quality, sweep
+from ..core.vehicle import MK3, RandomTrack
 from ..paper.printed import PAPER_OPERATING_POINT as POINT
 from ._framework import Exercise, register
 

@@ -3,11 +3,9 @@ read as a proportion, the mis-signed loop's stability limit and the reduction th
 
 from __future__ import annotations
 
-from ..core.vehicle import MK3
-from ..core.design import ride_quality
-from ..core.design import stability_limit
-from ..core.vehicle import RandomTrack
-from ..paper import MisSignedSkyhook, PAPER_ACTIVE, PAPER_OPERATING_POINT as P, PAPER_PASSIVE
+from ..core.design import ride_quality, stability_limit
+from ..core.vehicle import MK3, RandomTrack
+from ..paper import PAPER_ACTIVE, PAPER_OPERATING_POINT as P, PAPER_PASSIVE, MisSignedSkyhook
 from ._framework import Exercise, register
 
 __all__ = ["speed_for_paper_passive_acc", "row_30_if_proportional", "mis_signed_limit_kN",

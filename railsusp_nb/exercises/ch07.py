@@ -7,10 +7,8 @@ from __future__ import annotations
 
 from ..core.comfort import sperling_index
 from ..core.control import Skyhook, close_loop
-from ..core.vehicle import quarter_car
-from ..core.vehicle import MK3
 from ..core.design import ride_quality
-from ..core.vehicle import RandomTrack
+from ..core.vehicle import MK3, RandomTrack, quarter_car
 from ..paper.printed import PAPER_OPERATING_POINT as POINT
 from ._framework import Exercise, register
 

@@ -8,8 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..core.comfort import comfort_report
-from ..core.comfort import Recording
+from ..core.comfort import Recording, comfort_report
 from ._framework import Exercise, register
 
 __all__ = ["KEY", "TONE_AMPLITUDE", "TONE_HZ", "TONE_SECONDS", "TONE_FS", "TONE_SETTLE", "tone_recording"]

@@ -4,12 +4,9 @@ the coach rides worse. Every answer is computed from the package when the check 
 
 from __future__ import annotations
 
-from ..core.systems import modes
-from ..core.vehicle import MANCHESTER_BENCHMARK, MK3_COACH
 from ..core.design import coach_ride_quality
-from ..core.vehicle import side_view
-from ..core.vehicle import RandomTrack
-from ..core.systems import wheelset_delays
+from ..core.systems import modes, wheelset_delays
+from ..core.vehicle import MANCHESTER_BENCHMARK, MK3_COACH, RandomTrack, side_view
 from ._framework import Exercise, register
 
 __all__ = ["SPEED", "rear_delay", "pitch_hz", "bounce_cancelling_speed", "worse_end"]

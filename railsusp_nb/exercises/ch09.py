@@ -2,14 +2,11 @@
 
 from __future__ import annotations
 
+from ..core.bound import gradient_settled, h2_bound, lqg_at_deflection
 from ..core.control import Skyhook, close_loop
-from ..core.bound import lqg_at_deflection
-from ..core.vehicle import quarter_car
-from ..core.bound import gradient_settled, h2_bound
-from ..core.vehicle import MK3
 from ..core.design import ride_quality
 from ..core.random import NotStableError
-from ..core.vehicle import RandomTrack
+from ..core.vehicle import MK3, RandomTrack, quarter_car
 from ._framework import Exercise, register
 
 TRACK = RandomTrack(2.5e-7, 31.0)

@@ -11,14 +11,11 @@ import numpy as np
 from scipy import optimize
 
 from ..core import _checks
-from ..core.control import Controller, Skyhook, close_loop
-from ..core.vehicle import quarter_car
-from ..core.vehicle import MK3, VehicleParams
-from ..core.systems import simulate
-from ..core.design import RideQuality, ride_quality
-from ..core.design import stability_limit
+from ..core.control import Skyhook, close_loop
+from ..core.design import RideQuality, ride_quality, stability_limit
 from ..core.random import NotStableError
-from ..core.vehicle import RandomTrack, gradient_velocity, step_velocity, time_grid
+from ..core.systems import simulate
+from ..core.vehicle import MK3, RandomTrack, VehicleParams, gradient_velocity, quarter_car, step_velocity, time_grid
 from .printed import PAPER_OPERATING_POINT as P
 
 __all__ = ["GainOptimum", "optimum_gain", "StepResult", "step_test", "GradientResult", "gradient_test"]

@@ -30,17 +30,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..core import _checks
-from ..core.control import Controller, Skyhook, close_loop
-from ..core.control.skyhook import skyhook_law
-from ..core.systems import interconnect, rename, with_outputs
-from ..core.systems import LinearModel
-from ..core.vehicle import quarter_car
-from ..core.vehicle import MK3, VehicleParams
-from ..core.systems import simulate
+from ..core.control import Controller, Skyhook, skyhook_law
 from ..core.design import RideQuality
 from ..core.random import stationary_rms, track_relative
-from ..core.vehicle import MAX_SPEED as _MAX_SPEED
-from ..core.vehicle import RandomTrack, time_grid
+from ..core.systems import LinearModel, interconnect, rename, simulate, with_outputs
+from ..core.vehicle import MAX_SPEED as _MAX_SPEED, MK3, RandomTrack, VehicleParams, quarter_car, time_grid
 
 __all__ = [
     "open_loop", "OpenLoopRide", "open_loop_ride_quality", "MisSignedSkyhook", "PrintedSkyhook",
@@ -48,7 +42,7 @@ __all__ = [
 ]
 
 
-def _track(track: object) -> RandomTrack:
+def checked_track(track: object) -> RandomTrack:
     __tracebackhide__ = True
     return _checks.instance("track", track, RandomTrack, "a RandomTrack, e.g. railsusp_nb.RandomTrack(2.5e-7, 31.0)")
 
@@ -114,7 +108,7 @@ def open_loop_ride_quality(params: VehicleParams, controller: Controller,
                            track: RandomTrack = RandomTrack()) -> OpenLoopRide:
     """Ride quality under the open-loop hypothesis (:func:`open_loop`) on ``track``, by covariance analysis."""
     __tracebackhide__ = True
-    rms = stationary_rms(open_loop(params, controller), _track(track),
+    rms = stationary_rms(open_loop(params, controller), checked_track(track),
                          ("zdd_v", "defl", "f_act", "zdd_v_force", "defl_force", "zdd_v_passive", "defl_passive"))
     f = rms["f_act"]
     return OpenLoopRide(total=RideQuality(rms["zdd_v"], rms["defl"], f),
@@ -234,7 +228,7 @@ def printed_eq1_drift(params: VehicleParams = MK3, track: RandomTrack = RandomTr
     the vehicle. One run's time-averaged square of a random walk scatters widely (a run can wander back to the
     origin), hence the ensemble over several seeds."""
     __tracebackhide__ = True
-    track = _track(track)
+    track = checked_track(track)
     durations = [_checks.positive("durations", d, "s")
                  for d in _checks.sequence("durations", durations, "increasing run lengths [s]")]
     if not durations or any(b <= a for a, b in zip(durations, durations[1:])):
@@ -264,7 +258,7 @@ def speed_in_km_h(track: RandomTrack = RandomTrack()) -> RandomTrack:
     r.m.s. values √3.6 = 1.90 times ours (notebook 03, §6). Defined while 3.6 × speed is within the track model's
     range (speed <= 150/3.6 = 41.7 m/s; the paper's is 31 m/s): ``ValueError`` above that."""
     __tracebackhide__ = True
-    track = _track(track)
+    track = checked_track(track)
     if 3.6 * track.speed > _MAX_SPEED:
         raise ValueError(f"track.speed = {track.speed!r} m/s: the km/h hypothesis would run the track model at "
                          f"{3.6 * track.speed:.1f} m/s, beyond its range; valid: speed <= {_MAX_SPEED / 3.6:.1f} m/s")

@@ -8,18 +8,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..core.systems import modes
 from ..core.control import Skyhook, close_loop
-from ..core.vehicle import quarter_car
-from ..core.vehicle import MK3, VehicleParams
-from ..core.systems import simulate
-from ..core.design import RideQuality, ride_quality
-from ..core.design import stability_limit
+from ..core.design import RideQuality, ride_quality, stability_limit
 from ..core.random import stationary_rms
-from ..core.vehicle import RandomTrack, step_velocity, time_grid
+from ..core.systems import modes, simulate
 from ..core.units import G_STANDARD
+from ..core.vehicle import MK3, RandomTrack, VehicleParams, quarter_car, step_velocity, time_grid
 from .experiments import gradient_test, optimum_gain, step_test
-from .hypotheses import (MisSignedSkyhook, PrintedSkyhook, _track, lifted_equilibrium, open_loop_ride_quality,
+from .hypotheses import (MisSignedSkyhook, PrintedSkyhook, checked_track, lifted_equilibrium, open_loop_ride_quality,
                          printed_eq1_drift, printed_eq1_model, speed_in_km_h)
 from .printed import (PAPER_ACTIVE, PAPER_OPERATING_POINT as P, PAPER_PASSIVE, PAPER_ROUGHNESS_AS_PRINTED, PAPER_TABLE4,
                       table3_trend)
@@ -90,7 +86,7 @@ def claims(params: VehicleParams = MK3, track: RandomTrack = RandomTrack()) -> l
     seconds (symbolic checks, step and gradient simulations, the printed eq. (1) runs)."""
     from ..symbolic import errata as _errata  # SymPy: only when the ledger is asked for
 
-    track = _track(track)
+    track = checked_track(track)
     fast = speed_in_km_h(track)
     p = params
     plant = quarter_car(p)

@@ -9,17 +9,12 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.figure import Figure
 
+from ..core.bound import BoundFront, NoiseSweep, RecoveryRow, SensorNoise, SkyhookFront
 from ..core.control import Controller, close_loop
-from ..core.bound import NoiseSweep, SensorNoise
-from ..core.bound import BoundFront, SkyhookFront
-from ..core.vehicle import quarter_car
-from ..core.vehicle import VehicleParams
+from ..core.design import RideQuality, gradient_grid
 from ..core.systems import simulate
-from ..core.design import RideQuality
-from ..core.design.ride import gradient_grid
-from ..core.bound import RecoveryRow
-from ..core.vehicle import RandomTrack, gradient_velocity
 from ..core.units import G_STANDARD
+from ..core.vehicle import RandomTrack, VehicleParams, gradient_velocity, quarter_car
 from .figure_marks import acc_label
 
 __all__ = ["plot_fronts", "plot_force", "plot_gradient_catch", "plot_noise_sweep", "plot_recovery"]

@@ -9,16 +9,11 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 from matplotlib.patches import Rectangle
 
-from ..core.systems import modes, track_response
-from ..core.vehicle import CoachParams
 from ..core.design import POSITIONS
-from ..core.systems import LinearModel
-from ..core.vehicle import side_view
 from ..core.random import PadeLesson
-from ..core.systems import Response
-from ..core.vehicle import RandomTrack
+from ..core.systems import LinearModel, Response, modes, track_response
 from ..core.units import G_STANDARD
-from ..core.vehicle import geometric_filters
+from ..core.vehicle import CoachParams, RandomTrack, geometric_filters, side_view
 from .figure_marks import acc_label
 
 __all__ = ["POSITION_COLOURS", "plot_geometric_filters", "plot_end_spectra", "plot_speed_sweep", "plot_gain_map",

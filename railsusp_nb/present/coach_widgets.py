@@ -12,15 +12,13 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from ..core import _checks
-from ..core.systems import track_response
-from ..core.control import ModalSkyhook
-from ..core.vehicle import MK3_COACH, CoachParams
+from ..core.control import ModalSkyhook, close_loop
 from ..core.design import POSITIONS, CoachRideQuality, coach_ride_quality, gradient_entry
-from ..core.control import close_loop
-from ..core.vehicle import side_view
 from ..core.random import NotStableError
-from ..core.vehicle import RandomTrack
-from .widgets import _FC_RANGE, _STYLE, _Panel, _instability, _layout, _sig3, _table, cutoff_slider, gain_slider
+from ..core.systems import track_response
+from ..core.vehicle import MK3_COACH, CoachParams, RandomTrack, side_view
+from .panels import STYLE, Panel, control_layout, instability, readout_table, sig3
+from .widgets import FC_RANGE, cutoff_slider, gain_slider
 
 __all__ = ["speed_slider", "pitch_gain_slider", "CoachPanel"]
 
@@ -37,7 +35,7 @@ def speed_slider(value: float = 31.0, low: float = _SPEED_RANGE[0], high: float 
     __tracebackhide__ = True
     value = _checks.within("value", value, low, high, "m/s")
     return w.FloatSlider(value=value, min=low, max=high, step=1.0, description="speed V [m/s]",
-                         readout_format=".0f", continuous_update=False, style=_STYLE, layout=_layout())
+                         readout_format=".0f", continuous_update=False, style=STYLE, layout=control_layout())
 
 
 def pitch_gain_slider(value_MNms: float = 2.0, max_MNms: float = _PITCH_MAX / 1e6) -> w.FloatSlider:
@@ -46,16 +44,16 @@ def pitch_gain_slider(value_MNms: float = 2.0, max_MNms: float = _PITCH_MAX / 1e
     __tracebackhide__ = True
     value_MNms = _checks.within("value_MNms", value_MNms, 0.0, max_MNms, "MN*m*s/rad")
     return w.FloatSlider(value=value_MNms, min=0.0, max=max_MNms, step=0.01, description="pitch gain c_pitch "
-                         "[MN·m·s/rad]", readout_format=".2f", continuous_update=False, style=_STYLE,
-                         layout=_layout())
+                         "[MN·m·s/rad]", readout_format=".2f", continuous_update=False, style=STYLE,
+                         layout=control_layout())
 
 
 def _design_text(controller: ModalSkyhook, speed: float) -> str:
     return (f"V = {speed:.0f} m/s, $c_{{bounce}}$ = {controller.c_bounce / 1e3:.1f} kN·s/m, $c_{{pitch}}$ = "
-            f"{controller.c_pitch / 1e6:.2f} MN·m·s/rad, $f_c$ = {_sig3(controller.fc)} Hz")
+            f"{controller.c_pitch / 1e6:.2f} MN·m·s/rad, $f_c$ = {sig3(controller.fc)} Hz")
 
 
-class CoachPanel(_Panel):
+class CoachPanel(Panel):
     """Sliders for the speed V, the modal skyhook's ``c_bounce`` and ``c_pitch`` and the cut-off ``f_c`` (damping
     ratio ``zeta``); readouts of the r.m.s. body acceleration at the centre, front and rear [%g], the secondary
     deflection [mm] and actuator force [kN] at each end, and the gradient entry's peak deflection at each end,
@@ -75,7 +73,7 @@ class CoachPanel(_Panel):
         _checks.within("track.speed", track.speed, *_SPEED_RANGE, "m/s")
         c_bounce = _checks.within("c_bounce", c_bounce, 0.0, _BOUNCE_MAX, "N*s/m")
         c_pitch = _checks.within("c_pitch", c_pitch, 0.0, _PITCH_MAX, "N*m*s/rad")
-        fc = _checks.within("fc", fc, *_FC_RANGE, "Hz")
+        fc = _checks.within("fc", fc, *FC_RANGE, "Hz")
         self.zeta = ModalSkyhook(0.0, 0.0, fc=fc, zeta=zeta).zeta          # checked as the controller checks it
         self.horizon = _checks.within("horizon", horizon, 5.0, 60.0, "s")
         self._arguments = {"params": params, "track": track, "c_bounce": c_bounce, "c_pitch": c_pitch, "fc": fc,
@@ -179,7 +177,7 @@ class CoachPanel(_Panel):
         self._show(self._readout(active))
 
     def _show_unstable(self, controller: ModalSkyhook, track: RandomTrack) -> None:
-        line, details = _instability(self.plant, controller, ("gains", "c_bounce, c_pitch"))
+        line, details = instability(self.plant, controller, ("gains", "c_bounce, c_pitch"))
         self.active, self.grad_peak, self.error = None, None, line
         self._fade(True)
         last = "none" if self.last_stable is None else _design_text(*self.last_stable)
@@ -201,4 +199,4 @@ class CoachPanel(_Panel):
                   shown(active and getattr(active, f"force_{end}_kN"), 3)) for end in _ENDS]
         rows += [(f"gradient: peak |deflection|, {end} [mm]", f"{self.passive_grad_peak[end]:.2f}",
                   shown(self.grad_peak and self.grad_peak[end], 2)) for end in _ENDS]
-        return _table(["passive", "modal skyhook"], rows)
+        return readout_table(["passive", "modal skyhook"], rows)

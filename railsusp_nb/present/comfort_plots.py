@@ -13,9 +13,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from ..core import _checks
-from ..core.comfort import EN12299_WEIGHTING, ComfortReport
-from ..core.comfort import evaluated_band
-from ..core.comfort import COMPARED, gain_error
+from ..core.comfort import COMPARED, EN12299_WEIGHTING, ComfortReport, evaluated_band, gain_error
 
 __all__ = ["plot_comfort_report", "plot_gain_errors"]
 

@@ -15,8 +15,7 @@ from matplotlib.patches import Patch
 
 from ..core.comfort import (ISO_2631_1_TABLE_3, ISO_8041_AT_100_RAD_S, WEIGHTINGS, ComfortSeries, sperling_gain,
                             weighting_gain)
-from ..core.design import SweepResult
-from ..core.design import DesignPoint
+from ..core.design import DesignPoint, SweepResult
 from .figure_marks import PAPER_CHOICE_STYLE, acc_label, mark_paper_choice, plain_log_axis
 
 __all__ = ["plot_weightings", "plot_actuator_loss", "plot_best_gain_per_bandwidth", "plot_continuous_comfort"]

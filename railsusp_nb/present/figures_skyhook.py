@@ -9,8 +9,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.figure import Figure
 
-from ..core.systems import Response
 from ..core.design import SweepResult
+from ..core.systems import Response
 from .figure_marks import acc_label, mark_paper_gains, mark_passive, percent_g, plain_log_axis
 
 __all__ = ["plot_time_histories", "plot_gain_sweep"]

@@ -13,8 +13,7 @@ from matplotlib.colors import LogNorm
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
-from ..core.design import SweepResult
-from ..core.design import DesignPoint
+from ..core.design import DesignPoint, SweepResult
 from ..paper.printed import PAPER_ACTIVE, PAPER_GAINS, PAPER_PASSIVE
 from .figure_marks import acc_label, mark_paper_design, mark_passive, plain_log_axis, shade_unstable
 

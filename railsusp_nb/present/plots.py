@@ -11,8 +11,7 @@ import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.patches import Rectangle
 
-from ..core.systems import frequency_response, modes
-from ..core.systems import LinearModel
+from ..core.systems import LinearModel, frequency_response, modes
 
 __all__ = ["use_style", "unit_of", "QUANTITIES", "axis_label", "ratio_unit", "ratio_label", "draw_quarter_car",
            "draw_midpoint_free_body", "mark_mode_lines", "plot_frequency_response", "draw_skyhook_ideal",

@@ -25,61 +25,35 @@ shows any other failure in one short line in the readout area instead.
 
 from __future__ import annotations
 
-import html
-import io
 import math
-import threading
 
 import ipywidgets as w
 import numpy as np
-from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
-from PIL import Image
 
 from ..core import _checks
-from ..core.systems import Mode, frequency_response, modes
 from ..core.control import Skyhook, close_loop
-from ..core.systems import feedback
-from ..core.systems import LinearModel
-from ..core.vehicle import quarter_car
-from ..core.vehicle import MK3, VehicleParams
-from ..core.systems import max_time_step, simulate
-from ..core.design import RideQuality, ride_quality
+from ..core.design import RideQuality, SweepResult, ride_quality
 from ..core.random import NotStableError
-from ..core.design import SweepResult
-from ..core.vehicle import RandomTrack, gradient_velocity, time_grid
+from ..core.systems import LinearModel, Mode, frequency_response, max_time_step, modes, simulate
+from ..core.vehicle import MK3, RandomTrack, VehicleParams, gradient_velocity, quarter_car, time_grid
 from ..paper.printed import PAPER_OPERATING_POINT
 from .figure_marks import acc_label, mark_passive, percent_g
 from .figures_tradeoff import plot_tradeoff_curves
+from .panels import PLACEHOLDER, STYLE, Panel, control_layout, instability, readout_table, sig3
 
-__all__ = ["PLACEHOLDER", "gain_slider", "cutoff_slider", "damping_slider", "bandwidth_slider", "ideal_toggle",
+__all__ = ["PLACEHOLDER", "FC_RANGE", "gain_slider", "cutoff_slider", "damping_slider", "bandwidth_slider",
+           "ideal_toggle",
            "SkyhookPanel", "TradeoffPanel"]
 
-#: A panel's text/plain form: what a notebook shows for the panel's cell before it has been run.
-PLACEHOLDER = ("Interactive panel (sliders, readout and figure): run the notebook (Run → Run All Cells) to get "
-               "the live panel.")
-
-# one description width for every control, so that every slider's track starts at the same place
-_STYLE = {"description_width": "190px"}
-_CONTROL_WIDTH = "480px"
 # the figure's time step [s]: resolves the vehicle and the filter; a design with faster modes is simulated finer
 _DT = 5e-3
 _BODY = "z_v"
-_RED = "#b00020"
 _GAIN_STEP = 0.5     # kN·s/m
 _LOG_STEP = 0.01     # decades: neighbouring values differ by 2.3 %, told apart by 3 significant figures
 _ZETA_RANGE = (0.2, 2.0)
-_FC_RANGE = (0.01, 1.0)     # decades from 0.01 Hz: 0.1 Hz lies on the 0.01-decade grid
+FC_RANGE = (0.01, 1.0)     # decades from 0.01 Hz: 0.1 Hz lies on the 0.01-decade grid
 _FA_RANGE = (0.5, 100.0)
-
-
-def _sig3(value: float) -> str:
-    """``value`` to 3 significant figures, trailing zeros kept (d3's ".3g", the log sliders' readout_format)."""
-    return f"{value:#.3g}".rstrip(".")
-
-
-def _layout() -> w.Layout:
-    return w.Layout(width=_CONTROL_WIDTH)
 
 
 def gain_slider(value_kNs: float = 30.0, max_kNs: float = 300.0) -> w.FloatSlider:
@@ -89,18 +63,18 @@ def gain_slider(value_kNs: float = 30.0, max_kNs: float = 300.0) -> w.FloatSlide
     max_kNs = _checks.positive("max_kNs", max_kNs, "kN*s/m")
     value_kNs = _checks.within("value_kNs", value_kNs, 0.0, max_kNs, "kN*s/m")
     return w.FloatSlider(value=value_kNs, min=0.0, max=max_kNs, step=_GAIN_STEP, description="skyhook gain c_sky [kN·s/m]",
-                         readout_format=".1f", continuous_update=False, style=_STYLE, layout=_layout())
+                         readout_format=".1f", continuous_update=False, style=STYLE, layout=control_layout())
 
 
 def _log_slider(value: float, low: float, high: float, description: str, name: str) -> w.FloatLogSlider:
     __tracebackhide__ = True
     value = _checks.within(name, value, low, high, "Hz")
     return w.FloatLogSlider(value=value, base=10, min=math.log10(low), max=math.log10(high), step=_LOG_STEP,
-                            description=description, readout_format=".3g", continuous_update=False, style=_STYLE,
-                            layout=_layout())
+                            description=description, readout_format=".3g", continuous_update=False, style=STYLE,
+                            layout=control_layout())
 
 
-def cutoff_slider(value_hz: float = 0.1, min_hz: float = _FC_RANGE[0], max_hz: float = _FC_RANGE[1]
+def cutoff_slider(value_hz: float = 0.1, min_hz: float = FC_RANGE[0], max_hz: float = FC_RANGE[1]
                   ) -> w.FloatLogSlider:
     """Logarithmic slider for the high-pass cut-off f_c, in Hz (readout to 3 significant figures, the step)."""
     __tracebackhide__ = True
@@ -112,7 +86,7 @@ def damping_slider(value: float = 0.7, low: float = _ZETA_RANGE[0], high: float 
     __tracebackhide__ = True
     value = _checks.within("value", value, low, high)
     return w.FloatSlider(value=value, min=low, max=high, step=0.05, description="filter damping ratio ζ",
-                         readout_format=".2f", continuous_update=False, style=_STYLE, layout=_layout())
+                         readout_format=".2f", continuous_update=False, style=STYLE, layout=control_layout())
 
 
 def bandwidth_slider(value_hz: float = 10.0, min_hz: float = _FA_RANGE[0], max_hz: float = _FA_RANGE[1]
@@ -125,50 +99,23 @@ def bandwidth_slider(value_hz: float = 10.0, min_hz: float = _FA_RANGE[0], max_h
 
 def ideal_toggle(value: bool = False) -> w.Checkbox:
     """Check box for the ideal skyhook law (absolute body velocity measured: no filter, f_c and ζ unused)."""
-    return w.Checkbox(value=bool(value), description="ideal law (no filter)", indent=True, style=_STYLE,
-                      layout=_layout())
+    return w.Checkbox(value=bool(value), description="ideal law (no filter)", indent=True, style=STYLE,
+                      layout=control_layout())
 
 
 def _design_text(controller: Skyhook) -> str:
     """The design point as the stamp and the messages name it, at the sliders' steps."""
     parts = [f"$c_{{sky}}$ = {controller.c_sky / 1e3:.1f} kN·s/m"]
     parts.append("ideal law" if controller.fc is None else
-                 f"$f_c$ = {_sig3(controller.fc)} Hz, ζ = {controller.zeta:.2f}")
+                 f"$f_c$ = {sig3(controller.fc)} Hz, ζ = {controller.zeta:.2f}")
     if controller.actuator_hz is not None:
-        parts.append(f"$f_a$ = {_sig3(controller.actuator_hz)} Hz")
+        parts.append(f"$f_a$ = {sig3(controller.actuator_hz)} Hz")
     return ", ".join(parts)
 
 
 def _rms_text(rq: RideQuality) -> str:
     weighted = "" if rq.weighting is None else f" ({rq.weighting}-weighted)"
     return f"{rq.acc_pct_g:.3f} %g{weighted}, {rq.defl_mm:.2f} mm, {rq.force_kN:.3f} kN"
-
-
-def _instability(plant: LinearModel, controller: Skyhook, gains: tuple[str, str] = ("gain", "c_sky")
-                 ) -> tuple[str, str]:
-    """What makes the loop of ``controller`` unstable, in one plain line, and the eigenvalue behind it (HTML);
-    ``gains`` names the controller's gain(s) as the line says them (e.g. ``("gains", "c_bounce or c_pitch")``)."""
-    loop = feedback(plant, controller.realisation_for(plant))
-    growing = [m for m in modes(loop) if m.kind != "rigid" and not m.stable]
-    gain, names = gains
-    what, lower = (gain, f"lower {names}") if controller.fc is None else (f"{gain} and cut-off",
-                                                                           f"lower {names} or f_c")
-    if not growing:      # at the margin: a mode that neither decays nor grows within round-off
-        return (f"unstable: with this {what} a mode of the loop no longer decays (it is at the edge of "
-                f"stability); {lower}", "")
-    worst: Mode = max(growing, key=lambda m: m.eigenvalue.real)
-    lam = worst.eigenvalue
-    if worst.oscillatory:
-        line = (f"unstable: this {what} make the {worst.label} oscillate with growing amplitude "
-                f"({worst.natural_hz:.2f} Hz); {lower}")
-        value = f"λ = {lam.real:.4g} ± {abs(lam.imag):.4g}j 1/s (damping ratio {worst.damping:.3f})"
-    else:
-        line = (f"unstable: this {what} make the {worst.label} drift away, growing with time constant "
-                f"{abs(worst.time_constant):.3g} s; {lower}")
-        value = f"λ = {lam.real:.4g} 1/s (a real pole)"
-    shares = ", ".join(f"{loop.label(o)} {100 * p:.0f} %" for o, p in
-                       sorted(worst.participation.items(), key=lambda item: -item[1]) if p >= 0.01)
-    return line, f"growing eigenvalue {value}; where it lives (participation): {shares}"
 
 
 def _held_response(system: LinearModel, t: np.ndarray, u: np.ndarray, outputs: tuple[str, ...]
@@ -186,149 +133,7 @@ def _held_response(system: LinearModel, t: np.ndarray, u: np.ndarray, outputs: t
     return {name: response[name][::k] for name in outputs}
 
 
-def _table(columns: list[str], rows: list[tuple[str, ...]]) -> str:
-    """Readout rows (quantity, then one cell per column) as an HTML table with plain, parseable numbers."""
-    head = "".join(f"<th style='text-align:right'>{html.escape(c)}</th>" for c in columns)
-    body = "".join("<tr><td>" + html.escape(q) + "</td>" +
-                   "".join(f"<td style='text-align:right'>{html.escape(v)}</td>" for v in values) + "</tr>"
-                   for q, *values in rows)
-    return f"<table style='font-family:monospace'><tr><th></th>{head}</tr>{body}</table>"
-
-
-class _Panel:
-    """A figure rendered into an Image widget, a readout with a status line under it, and the controls that drive
-    them, laid out as [controls | readout + status] over the figure.
-
-    The lines that change are drawn with blitting: the static part of the figure (axes, ticks, text, reference
-    lines) is rendered once into a background; an update restores it and draws only the moving artists, unless
-    their data left the axes' limits (then the limits are refitted and the figure is drawn in full)."""
-
-    def __init__(self, figure: Figure, controls: list[w.Widget], moving: list) -> None:
-        FigureCanvasAgg(figure)
-        self.figure = figure
-        self.stamp = figure.suptitle(" \n ", fontsize=9, x=0.01, ha="left", linespacing=1.4)
-        self.moving = [*moving, self.stamp]
-        for artist in self.moving:
-            artist.set_animated(True)      # skipped by a full draw, drawn on top of the background
-        self._faded = [artist for artist in moving if hasattr(artist, "set_alpha")]
-        self._background = None
-        self.image = w.Image(format="png", layout=w.Layout(width=f"{figure.get_figwidth() * figure.dpi:.0f}px"))
-        self.readout = w.HTML()
-        self.readout.add_class("railsusp-readout")
-        self.status = w.HTML()
-        self.status.add_class("railsusp-status")
-        self.error: str | None = None
-        self._lock = threading.Lock()
-        self.controls = controls
-        for control in controls:
-            control.observe(self._on_change, names="value")
-        # the column as wide as its widest control, plus a margin: the readout beside it never covers a control
-        widest = max(float(str(control.layout.width).removesuffix("px")) for control in controls)
-        left = w.VBox(controls, layout=w.Layout(flex="0 0 auto", width=f"{widest + 10:.0f}px"))
-        right = w.VBox([self.readout, self.status], layout=w.Layout(flex="1 1 auto", min_width="300px",
-                                                                    overflow="auto"))
-        self.widget = w.VBox([w.HBox([left, right]), self.image])
-
-    def _on_change(self, change: dict) -> None:
-        # JupyterLab's kernels may deliver widget messages on a subshell thread as well as the main one: two
-        # releases then run their updates at once and draw into the one canvas together (a garbled image, or
-        # FreeType's "raster overflow"). One update at a time; a waiting one reads the sliders when its turn comes.
-        with self._lock:
-            self._update_or_say()
-
-    def _update_or_say(self) -> None:
-        try:
-            self.update()
-        except Exception as exc:  # noqa: BLE001 - ipywidgets would swallow it: say it, in one line
-            first = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
-            self.error = f"could not compute this design: {first[:240]}"
-            self._say(self.error)
-
-    def _say(self, line: str, details: str = "") -> None:
-        """One or two plain lines in the readout area (red), the details behind a toggle; ``""`` clears it."""
-        if not line:
-            self.status.value = ""
-            return
-        more = (f"<details><summary>details</summary><div style='white-space:normal'>{html.escape(details)}"
-                "</div></details>") if details else ""
-        self.status.value = (f"<div style='color:{_RED}; white-space:normal; line-height:1.3'>{html.escape(line)}"
-                             f"</div>{more}")
-
-    def _show(self, readout: str, line: str = "", details: str = "") -> None:
-        """Render the figure, then set the readout and the status line: the figure reaches the page first, so that
-        whoever sees the new numbers sees the figure they belong to."""
-        self.render()
-        self.readout.value = readout
-        self._say(line, details)
-
-    def _fade(self, faded: bool) -> None:
-        for artist in self._faded:
-            artist.set_alpha(0.3 if faded else None)
-
-    def _stamp(self, text: str, warning: bool = False) -> None:
-        self.stamp.set_text(text)
-        self.stamp.set_color(_RED if warning else "k")
-
-    def update(self) -> None:  # pragma: no cover - abstract
-        raise NotImplementedError
-
-    def _refit(self) -> bool:
-        """Refit the y-limits of every axes whose lines left them (or fill less than 40 % of them); True if any
-        changed. Log axes are fitted in decades."""
-        changed = False
-        for ax in {a.axes for a in self.moving if a.axes is not None}:
-            data = np.concatenate([np.asarray(line.get_ydata(), float) for line in ax.get_lines()])
-            log = ax.get_yscale() == "log"
-            data = data[np.isfinite(data) & ((data > 0) if log else True)]
-            if data.size == 0:
-                continue
-            lo, hi = (np.log10(data.min()), np.log10(data.max())) if log else (data.min(), data.max())
-            low, high = (np.log10(v) for v in ax.get_ylim()) if log else ax.get_ylim()
-            if lo >= low and hi <= high and (hi - lo) >= 0.4 * (high - low):
-                continue
-            margin = 0.2 * max(hi - lo, 1e-12 if not log else 0.1)   # headroom: fewer full redraws
-            new = (lo - margin, hi + margin)
-            ax.set_ylim(*(10 ** np.array(new)) if log else new)
-            changed = True
-        return changed
-
-    def render(self) -> None:
-        """Draw the moving artists (and, when needed, the whole figure) into the image widget."""
-        canvas = self.figure.canvas
-        if self._refit() or self._background is None:
-            canvas.draw()
-            self.figure.set_layout_engine("none")    # keep the laid-out positions: later draws are cheaper
-            self._background = canvas.copy_from_bbox(self.figure.bbox)
-        canvas.restore_region(self._background)
-        for artist in self.moving:
-            self.figure.draw_artist(artist)
-        width, height = canvas.get_width_height()
-        buffer = io.BytesIO()
-        # fast zlib level: the image is re-sent on every slider release
-        Image.frombuffer("RGBA", (width, height), canvas.buffer_rgba(), "raw", "RGBA", 0, 1).save(
-            buffer, format="png", compress_level=1)
-        self.image.value = buffer.getvalue()
-
-    def png(self) -> bytes:
-        """The current figure as PNG bytes: for a static copy (``IPython.display.Image(panel.png())``)."""
-        return bytes(self.image.value)
-
-    def copy(self, **changes: object) -> _Panel:
-        """A new panel built with this one's arguments, ``changes`` applied (e.g. ``c_sky=150e3``): the source of
-        a static copy at another design point, which leaves this panel (and its sliders) as it is."""
-        __tracebackhide__ = True
-        unknown = set(changes) - set(self._arguments)
-        if unknown:
-            raise ValueError(f"copy() got {sorted(unknown)}; valid: {sorted(self._arguments)}")
-        return type(self)(**{**self._arguments, **changes})
-
-    def _repr_mimebundle_(self, include: object = None, exclude: object = None) -> dict:
-        """The live widget for JupyterLab, and :data:`PLACEHOLDER` as text: what a notebook stores for the cell,
-        and shows until it is run."""
-        return {**self.widget._repr_mimebundle_(), "text/plain": PLACEHOLDER}
-
-
-class SkyhookPanel(_Panel):
+class SkyhookPanel(Panel):
     """Sliders for the skyhook gain c_sky, the filter cut-off f_c and damping ratio ζ, and a check box for the
     ideal law; readouts of the random-track r.m.s. (%g, mm, kN), the gradient deflection and the body mode,
     passive against skyhook; a figure of the body-acceleration PSD, a seeded random-track time history and the
@@ -351,7 +156,7 @@ class SkyhookPanel(_Panel):
         _checks.instance("track", track, RandomTrack, "a RandomTrack, e.g. railsusp_nb.RandomTrack(2.5e-7, 31.0)")
         c_sky = _checks.within("c_sky", c_sky, 0.0, 300e3, "N*s/m")
         if fc is not None:
-            fc = _checks.within("fc", fc, *_FC_RANGE, "Hz (or None: the ideal law)")
+            fc = _checks.within("fc", fc, *FC_RANGE, "Hz (or None: the ideal law)")
         zeta = _checks.within("zeta", zeta, *_ZETA_RANGE)
         if actuator_hz is not None:
             actuator_hz = _checks.within("actuator_hz", actuator_hz, *_FA_RANGE, "Hz (or None: an ideal actuator)")
@@ -455,7 +260,7 @@ class SkyhookPanel(_Panel):
         self._show(self._readout(active, float(np.abs(grad).max()), float(grad[-1]), self._body(system), ideal))
 
     def _show_unstable(self, controller: Skyhook) -> None:
-        line, details = _instability(self.plant, controller)
+        line, details = instability(self.plant, controller)
         self.active = self.ideal_actuator = None
         self.error = line
         self._fade(True)
@@ -500,10 +305,10 @@ class SkyhookPanel(_Panel):
                 ("r.m.s. deflection with an ideal actuator [mm]", "", shown(ideal and ideal.defl_mm, 2)),
                 ("r.m.s. force with an ideal actuator [kN]", "", shown(ideal and ideal.force_kN, 3)),
             ]
-        return _table(["passive", "skyhook"], rows)
+        return readout_table(["passive", "skyhook"], rows)
 
 
-class TradeoffPanel(_Panel):
+class TradeoffPanel(Panel):
     """The acceleration–deflection trade-off (paper, Figure 11): a curve over c_sky per cut-off of ``curves``
     (one :class:`SweepResult` over c_sky with one or more cut-offs), the passive point, optional reference points
     (label → (deflections [mm], accelerations [%g])), and a marker that the c_sky and f_c sliders move along the
@@ -520,7 +325,7 @@ class TradeoffPanel(_Panel):
         _checks.instance("track", track, RandomTrack, "a RandomTrack, e.g. railsusp_nb.RandomTrack(2.5e-7, 31.0)")
         top = float(np.nanmax(curves.c_sky))
         c_sky = _checks.within("c_sky", c_sky, 0.0, top, "N*s/m (the sweep's gains)")
-        fc = _checks.within("fc", fc, *_FC_RANGE, "Hz")
+        fc = _checks.within("fc", fc, *FC_RANGE, "Hz")
         references = dict(_checks.instance("references", references or {}, dict,
                                            "a dict: label -> (deflections [mm], accelerations [%g])"))
         self._arguments = {"curves": curves, "params": params, "track": track, "c_sky": c_sky, "fc": fc,
@@ -556,7 +361,7 @@ class TradeoffPanel(_Panel):
         try:
             rq = ride_quality(self.params, controller, self.track)
         except NotStableError:
-            line, details = _instability(self.plant, controller)
+            line, details = instability(self.plant, controller)
             self.point, self.error = None, line
             self.marker.set_data([np.nan], [np.nan])
             self._stamp(f"UNSTABLE: {_design_text(controller)}\nno marker: the loop has no stationary response",
@@ -568,7 +373,7 @@ class TradeoffPanel(_Panel):
             self._stamp(f"slider: {_design_text(controller)}\nr.m.s.: {_rms_text(rq)}")
             values = (f"{rq.acc_pct_g:.3f}", f"{rq.defl_mm:.2f}", f"{rq.force_kN:.3f}")
             line = details = ""
-        self._show(_table(["slider"], [
+        self._show(readout_table(["slider"], [
             ("r.m.s. body acceleration [%g]", values[0]),
             ("r.m.s. deflection [mm]", values[1]),
             ("r.m.s. actuator force [kN]", values[2]),

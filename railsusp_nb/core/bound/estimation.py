@@ -49,20 +49,14 @@ import numpy as np
 from scipy import linalg, optimize
 
 from .. import _checks
-from ..control import Controller, close_loop
-from ..systems import interconnect, rename
-from ..control import evaluate
-from ..systems import LinearModel
-from ..vehicle import quarter_car
-from .optimal import Q_RANGE, STATE_SIGNALS, _arguments, check_deflection, deflection_range, h2_bound, h2_problem
-from ..vehicle import VehicleParams
-from ..systems import Response, simulate, uniform_step, zoh_filter
-from ..design.ride import RIDE_OUTPUTS
-from ..design import RideQuality
+from ..control import Controller, close_loop, evaluate
+from ..design import RIDE_OUTPUTS, RideQuality
 from ..random import NotStableError, track_relative
+from ..systems import LinearModel, Response, interconnect, rename, simulate, uniform_step, zoh_filter
 from ..threads import single_threaded
-from ..vehicle import RandomTrack
 from ..units import G_STANDARD, RmsDisplay
+from ..vehicle import RandomTrack, VehicleParams, quarter_car
+from .optimal import Q_RANGE, STATE_SIGNALS, bound_arguments, check_deflection, deflection_range, h2_bound, h2_problem
 
 __all__ = ["SensorNoise", "LQG", "lqg_at_deflection", "with_sensor_noise", "noisy_rms", "noisy_ride_quality",
            "simulate_with_noise", "NoiseSweep", "noise_sweep", "MEASURES", "RECOVERY_MAX"]
@@ -172,7 +166,7 @@ class LQG:
 
     def __post_init__(self) -> None:
         __tracebackhide__ = True
-        _arguments(self.params, self.track, None)
+        bound_arguments(self.params, self.track, None)
         q = _checks.positive("q", self.q, "1/s^4")
         if not Q_RANGE[0] <= q <= Q_RANGE[1]:
             raise ValueError(f"q = {self.q!r} 1/s^4 is out of range; valid range: {Q_RANGE[0]:g} to {Q_RANGE[1]:g} "
@@ -307,7 +301,7 @@ def noisy_ride_quality(params: VehicleParams, controller: Controller, track: Ran
     ``ValueError`` naming ``controller`` for one that is not a quarter car's, :class:`railsusp_nb.NotStableError`
     naming it for one that does not stabilise the loop."""
     __tracebackhide__ = True
-    _arguments(params, track, None)
+    bound_arguments(params, track, None)
     _checks.instance("noise", noise, SensorNoise, "a SensorNoise")
     _checks.instance("controller", controller, Controller, "a controller with realisation()")
     plant = quarter_car(params)
@@ -359,7 +353,7 @@ def lqg_at_deflection(params: VehicleParams, track: RandomTrack, defl_rms: float
     deflections at the ends of that range of q; otherwise ``ValueError`` names it, its value and the range (too
     tight: the noise hides too much of the state to hold the deflection that low)."""
     __tracebackhide__ = True
-    _arguments(params, track, None)
+    bound_arguments(params, track, None)
     target = _checks.positive("defl_rms", defl_rms, "m")
     _checks.instance("noise", noise, SensorNoise, "a SensorNoise, e.g. railsusp_nb.SensorNoise()")
     recovery = _checks.within("recovery", recovery, 0.0, RECOVERY_MAX, "N^2*s")
@@ -430,7 +424,7 @@ def noise_sweep(params: VehicleParams, track: RandomTrack, defl_rms: float, fact
     scaled by each of ``factors`` (a 1-D array or a scalar, e.g. decades 1e−1 … 1e3, within
     :meth:`SensorNoise.factor_range`)."""
     __tracebackhide__ = True
-    _arguments(params, track, None)
+    bound_arguments(params, track, None)
     target = _checks.positive("defl_rms", defl_rms, "m")
     _checks.instance("noise", noise, SensorNoise, "a SensorNoise, e.g. railsusp_nb.SensorNoise()")
     check_deflection(params, track, target)

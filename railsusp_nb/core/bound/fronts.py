@@ -19,14 +19,12 @@ import numpy as np
 
 from .. import _checks
 from ..control import Skyhook
-from .optimal import Bound, _arguments, _bound, _budgets, h2_bound
-from ..vehicle import VehicleParams
-from ..design import ride_quality
+from ..design import ride_quality, sweep
 from ..random import NotStableError
-from ..design import sweep
 from ..threads import single_threaded
-from ..vehicle import RandomTrack
 from ..units import RmsDisplay
+from ..vehicle import RandomTrack, VehicleParams
+from .optimal import Bound, bound_arguments, checked_budgets, h2_bound, solve_bound
 
 __all__ = ["BoundFront", "bound_front", "SkyhookFront", "skyhook_front", "SKYHOOK_FAMILIES", "skyhook_fronts",
            "Headline", "headline", "REFERENCE_SKYHOOK"]
@@ -73,12 +71,12 @@ def bound_front(params: VehicleParams, track: RandomTrack, defl_rms: object, for
     > 0 in :func:`railsusp_nb.h2_bound`'s range; a scalar counts as one budget, as everywhere in the package), each
     solve started from the previous point's multipliers. Every budget is checked before the first solve."""
     __tracebackhide__ = True
-    weighting = _arguments(params, track, weighting)
+    weighting = bound_arguments(params, track, weighting)
     d = _checks.array("defl_rms", defl_rms, minimum=0.0, strict=True, unit="m")
-    checked = [_budgets(params, track, float(value), force_rms, weighting) for value in d]
+    checked = [checked_budgets(params, track, float(value), force_rms, weighting) for value in d]
     rows, active, start = [], [], None
     for budgets in checked:
-        b = _bound(params, track, budgets, weighting, start)
+        b = solve_bound(params, track, budgets, weighting, start)
         start = np.array([b.q] + ([b.r] if "force" in budgets else []))
         rows.append((b.defl, b.acc, b.acc_unweighted, b.force, b.q, b.r))
         active.append(b.active)
@@ -111,7 +109,7 @@ def skyhook_front(params: VehicleParams, track: RandomTrack, c_sky: object, fc: 
     """The family ``Skyhook(c, fc, zeta, actuator_hz)`` for every c in ``c_sky`` [N·s/m], named ``label`` (a string,
     for a legend)."""
     __tracebackhide__ = True
-    weighting = _arguments(params, track, weighting)
+    weighting = bound_arguments(params, track, weighting)
     _checks.instance("label", label, str, "a string, e.g. 'practical, f_c = 0.1 Hz'")
     if weighting is None:
         s = sweep(params, track, c_sky, None if fc is None else [fc], zeta, actuator_hz=actuator_hz)
@@ -165,7 +163,7 @@ def headline(params: VehicleParams, track: RandomTrack, weighting: str | None = 
     unweighted bound uses at that deflection. ``skyhook`` must use force (c_sky > 0) and stabilise the loop;
     ``ValueError`` (:class:`railsusp_nb.NotStableError`) naming it otherwise."""
     __tracebackhide__ = True
-    weighting = _arguments(params, track, weighting)
+    weighting = bound_arguments(params, track, weighting)
     _checks.instance("skyhook", skyhook, Skyhook, "a Skyhook, e.g. railsusp_nb.Skyhook(30e3)")
     if skyhook.c_sky == 0.0:
         raise ValueError(f"skyhook = {skyhook!r} has c_sky = 0: the reference skyhook then uses no force and is the "

@@ -51,22 +51,19 @@ import numpy as np
 from scipy import optimize
 
 from .. import _checks
-from ..comfort.weighting import _name as _weighting_name
-from ..comfort import weighted_system, weighting_filter
-from ..control import Controller, close_loop
-from ..systems import series
-from ..control import Evaluation, LQProblem, Signal, covariance, evaluate, solve_multipliers, stable_schur
-from ..systems import LinearModel
-from ..vehicle import quarter_car
-from ..vehicle import VehicleParams
+from ..comfort import weighted_system, weighting_filter, weighting_name as _weighting_name
+from ..control import (Controller, Evaluation, LQProblem, Signal, close_loop, covariance, evaluate, solve_multipliers,
+                       stable_schur)
 from ..design import gradient_peak
 from ..random import NotStableError, track_relative
+from ..systems import LinearModel, series
 from ..threads import single_threaded
-from ..vehicle import RandomTrack
 from ..units import RmsDisplay
+from ..vehicle import RandomTrack, VehicleParams, quarter_car
 
 __all__ = ["STATE_SIGNALS", "StateFeedback", "Bound", "h2_bound", "least_deflection", "gradient_bound",
-           "gradient_settled", "h2_problem", "Q_RANGE", "deflection_range", "check_deflection"]
+           "gradient_settled", "h2_problem", "Q_RANGE", "deflection_range", "check_deflection", "bound_arguments",
+           "solve_bound", "checked_budgets"]
 
 #: The quarter car's track-relative state as the controller sees it: body relative to the rail [m], body velocity
 #: [m/s], air-spring mid-point relative to the rail [m], bogie relative to the rail [m], bogie velocity [m/s]. All
@@ -231,7 +228,7 @@ class Bound(RmsDisplay):
         return 100.0 * self.acc_unweighted / 9.80665
 
 
-def _arguments(params: object, track: object, weighting: object) -> str | None:
+def bound_arguments(params: object, track: object, weighting: object) -> str | None:
     __tracebackhide__ = True
     _checks.instance("params", params, VehicleParams, "a VehicleParams, e.g. railsusp_nb.MK3")
     _checks.instance("track", track, RandomTrack, "a RandomTrack, e.g. railsusp_nb.RandomTrack(2.5e-7, 31.0)")
@@ -369,7 +366,7 @@ def deflection_range(params: VehicleParams, track: RandomTrack) -> tuple[float, 
 def check_deflection(params: VehicleParams, track: RandomTrack, defl_rms: float, slack: bool = False) -> None:
     """``ValueError`` naming ``defl_rms`` unless it lies in the bound's range (:func:`deflection_range`); with
     ``slack`` (other budgets given, which may bind instead) a budget looser than the range passes, and
-    :func:`_bound` refuses it if it binds after all."""
+    :func:`solve_bound` refuses it if it binds after all."""
     __tracebackhide__ = True
     tight, loose, q_low, q_high = deflection_range(params, track)
     if not tight <= defl_rms <= loose and not (slack and defl_rms > loose):
@@ -536,7 +533,7 @@ def _integral_search(problem: LQProblem, q_range: tuple[float, float], defl_ms: 
     return None, reach
 
 
-def _bound(params: VehicleParams, track: RandomTrack, budgets_rms: dict[str, float], weighting: str | None,
+def solve_bound(params: VehicleParams, track: RandomTrack, budgets_rms: dict[str, float], weighting: str | None,
            start: np.ndarray | None = None) -> Bound:
     __tracebackhide__ = True
     problem = h2_problem(params, track, weighting, _INTEGRAL in budgets_rms, "force" in budgets_rms)
@@ -567,7 +564,7 @@ def _bound(params: VehicleParams, track: RandomTrack, budgets_rms: dict[str, flo
                  q_int=lam.get(_INTEGRAL, 0.0), active=active, controller=controller, poles=ev.poles)
 
 
-def _budgets(params: VehicleParams, track: RandomTrack, defl_rms: object, force_rms: object, weighting: str | None,
+def checked_budgets(params: VehicleParams, track: RandomTrack, defl_rms: object, force_rms: object, weighting: str | None,
              integral_rms: object = None, integral: bool = False) -> dict[str, float]:
     """The budgets by name, checked (``integral``: an integral budget will be added, as by
     :func:`gradient_bound`)."""
@@ -617,8 +614,8 @@ def h2_bound(params: VehicleParams, track: RandomTrack, defl_rms: float, force_r
     0.2811 %g at 8.288 mm with 2.996 kN
     """
     __tracebackhide__ = True
-    weighting = _arguments(params, track, weighting)
-    return _bound(params, track, _budgets(params, track, defl_rms, force_rms, weighting, defl_integral_rms), weighting)
+    weighting = bound_arguments(params, track, weighting)
+    return solve_bound(params, track, checked_budgets(params, track, defl_rms, force_rms, weighting, defl_integral_rms), weighting)
 
 
 @single_threaded
@@ -634,7 +631,7 @@ def least_deflection(params: VehicleParams, track: RandomTrack, force_rms: float
     on the default track, where the least deflection is 19 µm) raises ``ValueError`` naming ``force_rms``, its
     value and the valid range."""
     __tracebackhide__ = True
-    _arguments(params, track, None)
+    bound_arguments(params, track, None)
     force = _checks.positive("force_rms", force_rms, "N")
     return _least_deflection(h2_problem(params, track, None, False, True), params, force)
 
@@ -661,7 +658,7 @@ def gradient_settled(params: VehicleParams, controller: Controller | None, track
     closed loop; 0 for a controller with integral action or a high-passed velocity estimate). Raises
     :class:`railsusp_nb.NotStableError` naming ``controller`` if it does not stabilise the loop."""
     __tracebackhide__ = True
-    _arguments(params, track, None)
+    bound_arguments(params, track, None)
     if controller is not None:
         _checks.instance("controller", controller, Controller, "None (passive) or a controller with realisation(), "
                          "e.g. railsusp_nb.Skyhook(30e3)")
@@ -683,17 +680,17 @@ def gradient_bound(params: VehicleParams, track: RandomTrack, defl_rms: float, p
     Raises ``ValueError`` naming the argument for a bad one, and naming ``peak`` if no integral budget in
     1e−6 … 1 m·s reaches it."""
     __tracebackhide__ = True
-    weighting = _arguments(params, track, weighting)
+    weighting = bound_arguments(params, track, weighting)
     target = _checks.positive("peak", peak, "m")
     gradient = _checks.non_zero("gradient", gradient, 0.1)
     accel_limit = _checks.positive("accel_limit", accel_limit, "m/s^2")
     horizon = _checks.within("horizon", horizon, 1.0, 3600.0, "s")
-    budgets = _budgets(params, track, defl_rms, force_rms, weighting, integral=True)
+    budgets = checked_budgets(params, track, defl_rms, force_rms, weighting, integral=True)
     cache: dict[float, tuple[Bound, float]] = {}
 
     def design(log_s: float) -> tuple[Bound, float]:
         if log_s not in cache:
-            b = _bound(params, track, {**budgets, _INTEGRAL: math.exp(log_s)}, weighting)
+            b = solve_bound(params, track, {**budgets, _INTEGRAL: math.exp(log_s)}, weighting)
             cache[log_s] = (b, gradient_peak(params, b.controller, track, gradient, accel_limit, horizon))
         return cache[log_s]
 

@@ -26,16 +26,13 @@ from scipy import optimize
 
 from .. import _checks
 from ..control import Controller
-from .estimation import RECOVERY_MAX, SensorNoise, lqg_at_deflection, noisy_ride_quality
-from ..systems import interconnect, rename
-from ..systems import LinearModel
-from ..vehicle import quarter_car
-from ..vehicle import RANGES, VehicleParams
 from ..design import ride_quality
 from ..random import NotStableError, stable
+from ..systems import LinearModel, interconnect, rename
 from ..threads import single_threaded
-from ..vehicle import RandomTrack
 from ..units import RmsDisplay
+from ..vehicle import RANGES, RandomTrack, VehicleParams, quarter_car
+from .estimation import RECOVERY_MAX, SensorNoise, lqg_at_deflection, noisy_ride_quality
 
 __all__ = ["Margins", "loop_at_actuator", "margins", "ParameterCase", "parameter_errors", "RecoveryRow",
            "recovery_sweep"]

@@ -17,7 +17,7 @@ from __future__ import annotations
 from .. import _checks
 from ..systems import uniform_step
 
-__all__ = ["MIN_RATE_HZ", "F_TOP_RATIO", "BAND_LOW_HZ", "BAND_HIGH_HZ", "evaluated_band", "sample_rate"]
+__all__ = ["MIN_RATE_HZ", "F_TOP_RATIO", "BAND_LOW_HZ", "BAND_HIGH_HZ", "evaluated_band", "sample_rate", "checked_rate"]
 
 #: Lowest accepted sample rate [Hz] (module docstring).
 MIN_RATE_HZ = 100.0
@@ -28,7 +28,7 @@ BAND_LOW_HZ = 0.4
 BAND_HIGH_HZ = 80.0
 
 
-def _rate(fs: object, name: str = "fs") -> float:
+def checked_rate(fs: object, name: str = "fs") -> float:
     __tracebackhide__ = True
     x = _checks.real(name, fs, f">= {MIN_RATE_HZ:g} Hz")
     if x < MIN_RATE_HZ:
@@ -42,7 +42,7 @@ def evaluated_band(fs: float) -> tuple[float, float]:
     """The band [Hz] that weighting a signal sampled at ``fs`` [Hz] (>= 100 Hz) evaluates within 1 % of the analog
     gain: 0.4 Hz … min(80 Hz, 0.3·fs) (module docstring)."""
     __tracebackhide__ = True
-    return BAND_LOW_HZ, min(BAND_HIGH_HZ, F_TOP_RATIO * _rate(fs))
+    return BAND_LOW_HZ, min(BAND_HIGH_HZ, F_TOP_RATIO * checked_rate(fs))
 
 
 def sample_rate(fs: object = None, t: object = None) -> float:
@@ -54,7 +54,7 @@ def sample_rate(fs: object = None, t: object = None) -> float:
     if fs is not None and t is not None:
         raise ValueError("give either fs (the sample rate [Hz]) or t (the uniform time grid [s]), not both")
     if t is None:
-        return _rate(fs)
+        return checked_rate(fs)
     dt = uniform_step(t)
     if 1.0 / dt < MIN_RATE_HZ:
         raise ValueError(f"t has the step dt = {dt:.6g} s, a sample rate of {1.0 / dt:.6g} Hz; valid: dt <= "

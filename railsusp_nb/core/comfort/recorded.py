@@ -53,10 +53,10 @@ from types import MappingProxyType
 import numpy as np
 
 from .. import _checks
-from .weighting import ComfortSeries, _samples, _wz, check_blocks, comfort_series, weight_signal
-from .recording import AXES, Recording
-from .rates import evaluated_band, sample_rate
 from ..threads import single_threaded
+from .rates import evaluated_band, sample_rate
+from .recording import AXES, Recording
+from .weighting import ComfortSeries, check_blocks, comfort_series, samples_in, weight_signal, wz_from_weighted_rms
 
 __all__ = ["EN12299_WEIGHTING", "SPERLING_FACTOR", "WINDOW_S", "MeanComfort", "mean_comfort", "sperling_index_sampled",
            "ComfortReport", "comfort_report"]
@@ -196,12 +196,12 @@ def sperling_index_sampled(acc: object, t: object = None, axis: str = "z", settl
                          "method as sourced weights vertical and lateral motion only)")
     weighted = weight_signal(acc, t, "sperling", fs=fs)
     rate = sample_rate(fs, t)
-    start = _samples("settle", settle, rate, minimum=0)
+    start = samples_in("settle", settle, rate, minimum=0)
     if start >= weighted.size:
         raise ValueError(f"settle = {settle!r} s leaves no samples of the record ({weighted.size} samples, "
                          f"{weighted.size / rate:.6g} s at fs = {rate:.6g} Hz); valid range: 0 to "
                          f"{(weighted.size - 1) / rate:.6g} s")
-    return _wz(SPERLING_FACTOR[axis] * math.sqrt(float(np.mean(weighted[start:] ** 2))))
+    return wz_from_weighted_rms(SPERLING_FACTOR[axis] * math.sqrt(float(np.mean(weighted[start:] ** 2))))
 
 
 @dataclass(frozen=True)
@@ -250,7 +250,7 @@ def comfort_report(recording: Recording, settle: float = 0.0, method: str = "lin
     _percentile_method(method)
     t = recording.t
     rate = sample_rate(recording.fs)
-    start = _samples("settle", settle, rate, minimum=0)
+    start = samples_in("settle", settle, rate, minimum=0)
     steps = round(WINDOW_S * rate)
     if steps < 1 or abs(steps - WINDOW_S * rate) > 1e-6 * WINDOW_S * rate:
         raise ValueError(f"recording has fs = {recording.fs:.6g} Hz, at which EN 12299's 5 s block is "

@@ -51,9 +51,9 @@ from types import MappingProxyType
 import numpy as np
 
 from .. import _checks
-from .weighting import acceleration_output
 from ..systems import Response, uniform_step
 from ..units import G_STANDARD
+from .weighting import acceleration_output
 
 __all__ = ["AXES", "UNITS", "EXAMPLE_RIDE", "Recording", "read_recording", "write_recording",
            "recording_from_response"]

@@ -103,20 +103,18 @@ from types import MappingProxyType
 import numpy as np
 
 from .. import _checks
-from ..systems import HOLDS, HeldFilter, held_filter
-from ..systems import series
-from ..systems import LinearModel
-from ..systems import Response
-from .rates import sample_rate
 from ..random import stationary_rms
+from ..systems import HOLDS, HeldFilter, LinearModel, Response, held_filter, series
 from ..threads import single_threaded
-from ..vehicle import RandomTrack
 from ..units import G_STANDARD
+from ..vehicle import RandomTrack
+from .rates import sample_rate
 
 __all__ = ["Weighting", "WEIGHTINGS", "ISO_2631_1_TABLE_3", "ISO_8041_AT_100_RAD_S", "weighting_gain",
            "weighting_filter", "weighted_system", "weighted_rms", "sperling_gain", "sperling_index",
            "sperling_index_from_psd", "CHOSEN_HOLD", "weight_signal", "ComfortSeries", "comfort_series",
-           "acceleration_output", "check_blocks"]
+           "acceleration_output", "check_blocks", "weighting_name", "samples_in", "wz_from_weighted_rms",
+           "weighting_block", "held_weighting"]
 
 _SQRT_HALF = 1.0 / math.sqrt(2.0)
 #: Where the upward step is 1: "low" frequency (EN 12299, BS 6841) or "high" (ISO 2631, ISO 8041).
@@ -242,7 +240,7 @@ _SPERLING_DEN = (1.0, 1.563, 0.277, 0.0368)
 _NAMES = (*WEIGHTINGS, "sperling")
 
 
-def _name(weighting: object) -> str:
+def weighting_name(weighting: object) -> str:
     __tracebackhide__ = True
     return _checks.choice("weighting", weighting, _NAMES, "weighting")
 
@@ -296,7 +294,7 @@ def weighting_gain(weighting: str, f_hz: object) -> np.ndarray:
     [Hz] (array or scalar, finite and >= 0); an array of the shape of ``f_hz``. Each stage is evaluated on its own
     (no expanded polynomial). Raises ``TypeError``/``ValueError`` for an unknown name or a bad frequency."""
     __tracebackhide__ = True
-    name = _name(weighting)
+    name = weighting_name(weighting)
     if name == "sperling":
         return sperling_gain(f_hz)
     s = 2j * math.pi * _frequencies(f_hz)
@@ -322,7 +320,7 @@ def _section(num: np.ndarray, den: np.ndarray, signal: str, output: str, states:
 
 
 @functools.lru_cache(maxsize=None)
-def _filter(name: str, signal: str) -> LinearModel:
+def weighting_block(name: str, signal: str) -> LinearModel:
     """The weighting ``name`` as a block from ``signal`` to ``<signal>_<name>``, states ``<name>_1, …`` with the
     role ``"filter"``, owned by ``<name>`` ("<name> weighting filter")."""
     output = f"{signal}_{name}"
@@ -358,7 +356,7 @@ def weighting_filter(weighting: str) -> tuple[np.ndarray, np.ndarray, np.ndarray
     weightings are a cascade of balanced second-order sections (2 states per stage: 6 for W_d, 8 for W_b);
     Sperling's B is third order. All are strictly proper (D = 0). Read-only arrays (built once per name)."""
     __tracebackhide__ = True
-    block = _filter(_name(weighting), "a")
+    block = weighting_block(weighting_name(weighting), "a")
     return block.A, block.B, block.C, block.D
 
 
@@ -374,14 +372,14 @@ def weighted_system(system: LinearModel, weighting: str = "Wb", output: str = "z
     defined on accelerations [m/s²]), or if the weighted output exists already."""
     __tracebackhide__ = True
     _checks.instance("system", system, LinearModel, "a LinearModel, e.g. railsusp_nb.quarter_car(railsusp_nb.MK3)")
-    name = _name(weighting)
+    name = weighting_name(weighting)
     _checks.instance("output", output, str, f"the name of an acceleration output, one of {system.outputs}")
     system.output_index(output)
     acceleration_output("output", output, system.outputs)
     if f"{output}_{name}" in system.outputs:
         raise ValueError(f"system already has the output {output}_{name!s} (output = {output!r} weighted by "
                          f"weighting = {name!r}); valid: a system without it — weight each output once")
-    return series(system, _filter(name, output))
+    return series(system, weighting_block(name, output))
 
 
 @single_threaded
@@ -390,11 +388,11 @@ def weighted_rms(system: LinearModel, track: RandomTrack, weighting: str = "Wb",
     analysis of :func:`weighted_system`; no sampling), in m/s². ``output`` must be a linear acceleration
     (``zdd_<point>``; :func:`weighted_system` says why)."""
     weighted = weighted_system(system, weighting, output)
-    name = f"{output}_{_name(weighting)}"
+    name = f"{output}_{weighting_name(weighting)}"
     return stationary_rms(weighted, track, (name,))[name]
 
 
-def _wz(weighted_rms_si: float) -> float:
+def wz_from_weighted_rms(weighted_rms_si: float) -> float:
     """Sperling's W_z from the B-weighted r.m.s. [m/s²]: (√2 · 100 a_B)^0.3 (module docstring)."""
     return float((math.sqrt(2.0) * 100.0 * weighted_rms_si) ** 0.3)
 
@@ -407,7 +405,7 @@ def sperling_index(system: LinearModel, track: RandomTrack, output: str = "zdd_v
     2.5 more pronounced but not unpleasant, 3 strong, irregular but still tolerable, 3.25 very irregular, 3.5
     extremely irregular, unpleasant, 4 extremely unpleasant, prolonged exposure harmful. ``ValueError`` for an output
     that is not a linear acceleration (``zdd_<point>``)."""
-    return _wz(weighted_rms(system, track, "sperling", output))
+    return wz_from_weighted_rms(weighted_rms(system, track, "sperling", output))
 
 
 def sperling_index_from_psd(f_hz: object, psd: object) -> float:
@@ -423,7 +421,7 @@ def sperling_index_from_psd(f_hz: object, psd: object) -> float:
         raise ValueError(f"psd must have the shape of f_hz {f.shape}; got shape {s.shape}")
     integrand = sperling_gain(f) ** 2 * s
     mean_square = float(np.sum(0.5 * (integrand[1:] + integrand[:-1]) * np.diff(f)))
-    return _wz(math.sqrt(mean_square))
+    return wz_from_weighted_rms(math.sqrt(mean_square))
 
 
 #: The hold :func:`weight_signal` uses unless told otherwise (module docstring).
@@ -431,8 +429,8 @@ CHOSEN_HOLD = "quintic spline"
 
 
 @functools.lru_cache(maxsize=64)
-def _held(name: str, dt: float, hold: str) -> HeldFilter:
-    block = _filter(name, "a")
+def held_weighting(name: str, dt: float, hold: str) -> HeldFilter:
+    block = weighting_block(name, "a")
     return held_filter(block.A, block.B, block.C, block.D, dt, hold)
 
 
@@ -452,17 +450,17 @@ def weight_signal(acc: object, t: object = None, weighting: str = "Wb", *, fs: f
     Raises ``TypeError``/``ValueError`` for a bad rate or grid, a non-finite or too short signal, or an unknown
     weighting or hold."""
     __tracebackhide__ = True
-    name = _name(weighting)
+    name = weighting_name(weighting)
     rate = sample_rate(fs, t)
     a = _checks.array("acc", acc, unit="m/s^2")
     if t is not None and a.shape != np.shape(t):
         raise ValueError(f"acc must have the shape of t {np.shape(t)}; got shape {a.shape}")
     if a.size < 8:
         raise ValueError(f"acc has {a.size} samples; valid: at least 8 (the spline reaches 3 samples either side)")
-    return _held(name, 1.0 / rate, _checks.choice("hold", hold, tuple(HOLDS), "hold")).filter(a)
+    return held_weighting(name, 1.0 / rate, _checks.choice("hold", hold, tuple(HOLDS), "hold")).filter(a)
 
 
-def _samples(name: str, seconds: object, fs: float, minimum: int) -> int:
+def samples_in(name: str, seconds: object, fs: float, minimum: int) -> int:
     """``seconds`` [s] as a whole number (>= ``minimum``) of samples at ``fs`` [Hz]; ``ValueError`` otherwise."""
     __tracebackhide__ = True
     x = _checks.non_negative(name, seconds, "s")
@@ -515,7 +513,7 @@ class ComfortSeries:
             k = int(np.flatnonzero(np.diff(t) <= 0.0)[0])
             raise ValueError(f"t[{k + 1}] = {float(t[k + 1])!r} s does not follow t[{k}] = {float(t[k])!r} s; valid: "
                              "increasing block end times")
-        _name(self.weighting)
+        weighting_name(self.weighting)
         object.__setattr__(self, "window", _checks.positive("window", self.window, "s"))
         for a in (t, rms):
             a.setflags(write=False)
@@ -551,8 +549,8 @@ def comfort_series(acc: Response | object, t: object = None, weighting: str = "W
         t, acc = acc.t, samples
     weighted = weight_signal(acc, t, weighting, fs=fs)
     rate = sample_rate(fs, t)
-    steps = _samples("window", window, rate, minimum=1)
-    start = _samples("settle", settle, rate, minimum=0)
+    steps = samples_in("window", window, rate, minimum=1)
+    start = samples_in("settle", settle, rate, minimum=0)
     check_blocks(weighted.size, rate, steps, start, window, settle)
     count = (weighted.size - start) // steps
     blocks = weighted[start: start + count * steps].reshape(count, steps)

@@ -18,11 +18,10 @@ from types import MappingProxyType
 import numpy as np
 
 from .. import _checks
-from ..systems import frequency_response
-from .weighting import CHOSEN_HOLD, _filter, _held, _name
-from ..systems import HOLDS
-from .rates import _rate, evaluated_band
+from ..systems import HOLDS, frequency_response
 from ..threads import single_threaded
+from .rates import checked_rate, evaluated_band
+from .weighting import CHOSEN_HOLD, held_weighting, weighting_block, weighting_name
 
 __all__ = ["COMPARED", "THIRD_OCTAVES_HZ", "discrete_response", "gain_error", "GainErrorTable", "gain_error_table"]
 
@@ -34,7 +33,7 @@ THIRD_OCTAVES_HZ = (0.5, 0.63, 0.8, 1.0, 1.25, 1.6, 2.0, 2.5, 3.15, 4.0, 5.0, 6.
 
 
 def _analog(weighting: str, f: np.ndarray) -> np.ndarray:
-    return frequency_response(_filter(weighting, "a"), f"a_{weighting}", "a", f)
+    return frequency_response(weighting_block(weighting, "a"), f"a_{weighting}", "a", f)
 
 
 def discrete_response(weighting: str, f_hz: object, fs: float, method: str = CHOSEN_HOLD) -> np.ndarray:
@@ -43,15 +42,15 @@ def discrete_response(weighting: str, f_hz: object, fs: float, method: str = CHO
     Exact, no simulation: for a hold :meth:`railsusp_nb.core.systems.hold.HeldFilter.response`, for the bilinear map
     W(j·2fs·tan(πf/fs)). Compare with the analog filter, :func:`railsusp_nb.weighting_gain`."""
     __tracebackhide__ = True
-    name = _name(weighting)
-    fs = _rate(fs)
+    name = weighting_name(weighting)
+    fs = checked_rate(fs)
     f = _checks.array("f_hz", f_hz, minimum=0.0, strict=True, unit="Hz")
     if np.any(f > fs / 2):
         raise ValueError(f"f_hz holds {float(f[f > fs / 2][0])!r}, above fs/2; valid range: 0 < f_hz <= fs/2 = "
                          f"{fs / 2:g} Hz")
     if _checks.choice("method", method, COMPARED, "discretisation") == "bilinear":
         return _analog(name, fs / math.pi * np.tan(np.pi * f / fs))
-    return _held(name, 1.0 / fs, method).response(f)
+    return held_weighting(name, 1.0 / fs, method).response(f)
 
 
 def gain_error(weighting: str, f_hz: object, fs: float, method: str = CHOSEN_HOLD) -> np.ndarray:
@@ -60,7 +59,7 @@ def gain_error(weighting: str, f_hz: object, fs: float, method: str = CHOSEN_HOL
     32 Hz sampled at 200 Hz. Arguments as :func:`discrete_response`."""
     __tracebackhide__ = True
     response = discrete_response(weighting, f_hz, fs, method)
-    return np.abs(response) / np.abs(_analog(_name(weighting), np.asarray(f_hz, dtype=float).reshape(-1))) - 1.0
+    return np.abs(response) / np.abs(_analog(weighting_name(weighting), np.asarray(f_hz, dtype=float).reshape(-1))) - 1.0
 
 
 @dataclass(frozen=True)
@@ -96,12 +95,12 @@ def gain_error_table(weighting: str = "Wb", rates: object = (100.0, 200.0, 500.0
     sample ``rates`` [Hz] (each >= 100 Hz), at the increasing frequencies ``f_hz`` [Hz] (default the one-third-octave
     centres 0.5 … 80 Hz); each rate's entries stop below its fs/2."""
     __tracebackhide__ = True
-    name = _name(weighting)
+    name = weighting_name(weighting)
     _checks.choice("method", method, COMPARED, "discretisation")
     f = _checks.array("f_hz", f_hz, minimum=0.0, strict=True, unit="Hz")
     if np.any(np.diff(f) <= 0):
         raise ValueError(f"f_hz must increase; got {f.tolist()!r:.80}")
-    fs_all = tuple(_rate(fs, f"rates[{k}]")
+    fs_all = tuple(checked_rate(fs, f"rates[{k}]")
                    for k, fs in enumerate(_checks.sequence("rates", rates, "a sequence of sample rates >= 100 Hz")))
     if not fs_all:
         raise ValueError("rates is empty; valid: one or more sample rates >= 100 Hz")

@@ -17,10 +17,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import _checks
+from ..systems import LinearModel, interconnect
 from ..vehicle import CoachParams
 from .skyhook import Skyhook, actuator_stations, first_order_lag, mirrored_stations, skyhook_law, station_law
-from ..systems import interconnect
-from ..systems import LinearModel
 
 __all__ = ["ModalSkyhook"]
 

@@ -30,13 +30,12 @@ from typing import Protocol, runtime_checkable
 import numpy as np
 
 from .. import _checks
-from ..systems import feedback, interconnect, rename, series
-from ..systems import LinearModel
 from ..random import NotStableError, delayed_relative, track_relative
+from ..systems import LinearModel, feedback, interconnect, rename, series
 from ..threads import single_threaded
 
 __all__ = ["Controller", "Skyhook", "close_loop", "first_order_lag", "actuator_stations", "station_law",
-           "mirrored_stations"]
+           "mirrored_stations", "skyhook_law"]
 
 
 @runtime_checkable

@@ -15,18 +15,13 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import _checks
-from ..vehicle import CoachParams
-from ..comfort.weighting import _name as _weighting_name
-from ..comfort import weighted_rms
+from ..comfort import weighted_rms, weighting_name as _weighting_name
 from ..control import Controller, close_loop
-from ..systems import LinearModel
-from ..vehicle import side_view
-from ..systems import Response, max_time_step, simulate
 from ..random import stationary_rms
+from ..systems import LinearModel, Response, delay_step, max_time_step, simulate, wheelset_delays
 from ..threads import single_threaded
-from ..vehicle import RandomTrack, gradient_velocity, transition_horizon
 from ..units import G_STANDARD
-from ..systems import delay_step, wheelset_delays
+from ..vehicle import CoachParams, RandomTrack, gradient_velocity, side_view, transition_horizon
 
 __all__ = ["CoachRideQuality", "coach_ride_quality", "gradient_entry", "POSITIONS"]
 

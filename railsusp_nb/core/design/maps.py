@@ -25,17 +25,14 @@ import numpy as np
 from scipy.linalg import lapack
 
 from .. import _checks
-from ..comfort.weighting import _name as _weighting_name
+from ..comfort import weighting_name as _weighting_name
 from ..control import Skyhook, close_loop
-from ..vehicle import quarter_car
-from ..vehicle import VehicleParams
+from ..random import NotStableError, checked_variances, lyapunov_variances, stable as is_stable, track_relative
 from ..systems import uniform_step
-from .ride import RIDE_OUTPUTS, gradient_peak, ride_quality, skyhook_design
-from ..random import NotStableError, checked_variances, lyapunov_variances, track_relative
-from ..random import stable as is_stable
 from ..threads import single_threaded
-from ..vehicle import RandomTrack, gradient_velocity, time_grid, transition_horizon
 from ..units import GradientDisplay, RmsDisplay
+from ..vehicle import RandomTrack, VehicleParams, gradient_velocity, quarter_car, time_grid, transition_horizon
+from .ride import RIDE_OUTPUTS, gradient_peak, ride_quality, skyhook_design
 
 __all__ = ["SweepResult", "sweep", "sweep_points"]
 

@@ -20,21 +20,18 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import _checks
-from ..vehicle import CoachParams
-from .coach_ride import CoachRideQuality, coach_ride_quality, gradient_entry
-from ..comfort.weighting import _name as _weighting_name
-from ..comfort import weighted_system
+from ..comfort import weighted_system, weighting_name as _weighting_name
 from ..control import Controller, Skyhook, close_loop
-from ..systems import LinearModel
-from ..vehicle import quarter_car
-from ..vehicle import VehicleParams
-from ..systems import max_time_step, simulate
 from ..random import NotStableError, balanced_schur, lyapunov_variances, stable, stationary_rms, track_relative
+from ..systems import LinearModel, max_time_step, simulate
 from ..threads import single_threaded
-from ..vehicle import RandomTrack, gradient_velocity, time_grid, transition_horizon
 from ..units import RmsDisplay
+from ..vehicle import (CoachParams, RandomTrack, VehicleParams, gradient_velocity, quarter_car, time_grid,
+                       transition_horizon)
+from .coach_ride import CoachRideQuality, coach_ride_quality, gradient_entry
 
-__all__ = ["RideQuality", "ride_quality", "gradient_peak", "SkyhookDesign", "skyhook_design"]
+__all__ = ["RideQuality", "ride_quality", "gradient_peak", "SkyhookDesign", "skyhook_design", "RIDE_OUTPUTS",
+           "gradient_grid"]
 
 #: The outputs of a ride-quality figure: body acceleration, secondary deflection, actuator force.
 RIDE_OUTPUTS = ("zdd_v", "defl", "f_act")

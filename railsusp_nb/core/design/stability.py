@@ -7,10 +7,9 @@ from collections.abc import Callable
 
 from .. import _checks
 from ..control import Controller, close_loop
-from ..vehicle import quarter_car
-from ..vehicle import VehicleParams
 from ..random import NotStableError
 from ..threads import single_threaded
+from ..vehicle import VehicleParams, quarter_car
 
 __all__ = ["stability_limit"]
 

@@ -20,9 +20,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import _checks
-from .maps import SweepResult
 from ..threads import single_threaded
 from ..units import GradientDisplay, RmsDisplay
+from .maps import SweepResult
 
 __all__ = ["DesignPoint", "pareto_front", "design_point", "best_gain", "least_cost", "join_cutoffs"]
 

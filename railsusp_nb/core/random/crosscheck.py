@@ -12,16 +12,13 @@ import numpy as np
 from scipy import integrate
 
 from .. import _checks
-from ..systems import modes
-from .psd import output_psd
-from .delayed import refusals
-from .delayed_spectrum import spectral_variances
-from ..systems import LinearModel
-from ..systems import simulate
-from .stationary import delayed_relative, track_relative
+from ..systems import LinearModel, modes, simulate, wheelset_delays
 from ..threads import single_threaded
 from ..vehicle import RandomTrack, time_grid
-from ..systems import wheelset_delays
+from .delayed import refusals
+from .delayed_spectrum import spectral_variances
+from .psd import output_psd
+from .stationary import delayed_relative, track_relative
 
 __all__ = ["rms_from_psd", "SimulatedRms", "rms_from_simulation"]
 

@@ -21,13 +21,12 @@ import numpy as np
 from scipy import linalg
 
 from .. import _checks
-from .delayed import DelayedForm
-from .delayed_spectrum import exact_factors, spectrum, transfer
-from ..systems import LinearModel
-from .stationary import delayed_relative, stationary_rms
+from ..systems import LinearModel, wheelset_delays
 from ..threads import single_threaded
 from ..vehicle import RandomTrack
-from ..systems import wheelset_delays
+from .delayed import DelayedForm
+from .delayed_spectrum import exact_factors, spectrum, transfer
+from .stationary import delayed_relative, stationary_rms
 
 __all__ = ["pade_coefficients", "pade_factors", "pade_realisation", "pade_variances", "PadeOrder", "PadeLesson",
            "pade_lesson"]

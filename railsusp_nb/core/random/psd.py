@@ -6,8 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from .. import _checks
-from ..systems import frequency_response, track_response
-from ..systems import LinearModel
+from ..systems import LinearModel, frequency_response, track_response
 from ..threads import single_threaded
 from ..vehicle import RandomTrack
 

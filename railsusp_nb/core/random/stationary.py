@@ -27,11 +27,10 @@ import numpy as np
 from scipy.linalg import lapack
 
 from .. import _checks
-from .delayed import DelayedForm, delayed_form, impulse_terms, refusals
-from ..systems import LinearModel
+from ..systems import LinearModel, wheelset_delays
 from ..threads import single_threaded
 from ..vehicle import RandomTrack
-from ..systems import wheelset_delays
+from .delayed import DelayedForm, delayed_form, impulse_terms, refusals
 
 __all__ = ["NotStableError", "TrackRelative", "track_relative", "delayed_relative", "stationary_rms", "stable",
            "STABILITY_MARGIN", "balanced_schur", "lyapunov_variances", "checked_variances"]

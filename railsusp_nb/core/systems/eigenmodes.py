@@ -38,8 +38,8 @@ import numpy as np
 from scipy import linalg, optimize
 
 from .. import _checks
-from .model import LinearModel, pair_owner
 from ..threads import single_threaded
+from .model import LinearModel, pair_owner
 
 __all__ = ["Mode", "modes"]
 

@@ -6,9 +6,9 @@ from __future__ import annotations
 import numpy as np
 
 from .. import _checks
+from ..threads import single_threaded
 from .delays import wheelset_delays
 from .model import LinearModel
-from ..threads import single_threaded
 
 __all__ = ["frequency_response", "track_response"]
 

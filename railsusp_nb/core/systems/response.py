@@ -32,10 +32,10 @@ import numpy as np
 from scipy import linalg
 
 from .. import _checks
-from . import blocked
-from .model import LinearModel
 from ..threads import single_threaded
+from . import blocked
 from .delays import wheelset_delays, whole_sample_shifts
+from .model import LinearModel
 
 __all__ = ["Response", "simulate", "discretise", "max_time_step", "uniform_step", "zoh_filter"]
 

@@ -27,8 +27,7 @@ import dataclasses
 from dataclasses import dataclass
 
 from .. import _checks
-from .params import RANGES as _VEHICLE_RANGES
-from .params import MK3, VehicleParams
+from .params import MK3, RANGES as _VEHICLE_RANGES, VehicleParams
 
 __all__ = ["CoachParams", "coach_from_quarter_car", "MK3_COACH", "MANCHESTER_BENCHMARK", "COACH_RANGES", "AIR_SPRING",
            "SIMPLE_SECONDARY"]

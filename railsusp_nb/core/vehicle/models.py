@@ -9,9 +9,9 @@ import functools
 import numpy as np
 
 from .. import _checks
+from ..systems import LinearModel, pair_owner
 from . import _generated
 from .coach_params import CoachParams
-from ..systems import LinearModel, pair_owner
 from .params import VehicleParams
 
 __all__ = ["quarter_car", "side_view"]
