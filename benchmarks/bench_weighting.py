@@ -1,5 +1,5 @@
 """weight_signal (quintic spline, no lag) vs its former method, the exact zero-order hold
-(railsusp_nb.core.systems.response.zoh_filter, the engine of simulate), on 600 s of a seeded signal at 1 kHz (the only rate
+(railsusp_nb.core.systems.zoh_filter, the engine of simulate), on 600 s of a seeded signal at 1 kHz (the only rate
 the former method accepted), W_b, in one process; and weight_signal alone at the recording rates.
 
 Run: .venv/bin/python benchmarks/bench_weighting.py   (prints both medians and the ratio)

@@ -43,10 +43,10 @@ from .core.control import Controller, ModalSkyhook, Skyhook, close_loop
 from .core.design import (CoachRideQuality, DesignPoint, RideQuality, SweepResult, best_gain, design_point,
                           gradient_entry, gradient_peak, join_cutoffs, least_cost, pareto_front, ride_quality,
                           stability_limit, sweep, sweep_points)
-from .core.random import (NotStableError, SimulatedRms, output_psd, pade_lesson, rms_from_psd, rms_from_simulation,
-                          stationary_rms, track_relative)
-from .core.systems import (ROLES, LinearModel, Mode, Response, delay_step, feedback, frequency_response, interconnect,
-                           modes, series, simulate, track_response)
+from .core.random import (SimulatedRms, output_psd, pade_lesson, rms_from_psd, rms_from_simulation, stationary_rms,
+                          track_relative)
+from .core.systems import (ROLES, LinearModel, Mode, NotStableError, Response, delay_step, feedback, frequency_response,
+                           interconnect, modes, series, simulate, track_response)
 from .core.units import G_STANDARD
 from .core.vehicle import (MANCHESTER_BENCHMARK, MK3, MK3_COACH, CoachParams, RandomTrack, VehicleParams,
                            geometric_filters, gradient_velocity, quarter_car, side_view, step_velocity, time_grid)

@@ -3,6 +3,7 @@ contract is reported (so that the check itself can fail)."""
 
 from __future__ import annotations
 
+import ast
 import shutil
 import subprocess
 import sys
@@ -53,7 +54,6 @@ ROOMS = ("systems", "vehicle", "random", "control", "comfort", "design", "bound"
 
 def _imports(path: Path) -> list[tuple[int, str, list[str]]]:
     """(line, absolute module, names) of every `from ... import` in the package module ``path``."""
-    import ast
 
     rel = path.relative_to(PACKAGE).parts
     found = []
@@ -93,6 +93,16 @@ def test_no_import_reaches_past_a_rooms_face():
             if len(parts) > 3 and parts[:2] == ["railsusp_nb", "core"] and parts[2] in ROOMS and parts[2] != here:
                 past.append(f"{path.relative_to(ROOT)}:{line} {module}")
     assert not past, past
+
+
+def test_the_stable_schur_kernel_has_one_home():
+    """The real Schur form, the Lyapunov and Sylvester solves behind every variance, Gramian and Riccati check are
+    called straight from LAPACK in one module: a second copy could drift in its balancing or stability margin."""
+    kernels = ("dgees", "dtrsyl", "dgebal")
+    homes = sorted({str(path.relative_to(PACKAGE)) for path in PACKAGE.rglob("*.py")
+                    for node in ast.walk(ast.parse(path.read_text()))
+                    if isinstance(node, ast.Attribute) and node.attr in kernels})
+    assert homes == ["core/systems/lyapunov.py"], homes
 
 
 def test_notebooks_import_the_package_through_its_faces():

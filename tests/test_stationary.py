@@ -225,7 +225,7 @@ def test_rms_from_psd_refuses_bad_arguments(args, error, name):
 
 def test_lyapunov_solver_refuses_a_perturbed_solve():
     """λ = −1e-17 next to λ = −1: λ + λ is below eps·max|T|, dtrsyl perturbs and says so with info = 1."""
-    from railsusp_nb.core.random import lyapunov_variances
+    from railsusp_nb.core.systems import lyapunov_variances
 
     T = np.array([[-1e-17, 0.0], [0.0, -1.0]])
     with pytest.raises(NotStableError, match="stability limit"):
@@ -233,7 +233,7 @@ def test_lyapunov_solver_refuses_a_perturbed_solve():
 
 
 def test_lyapunov_solver_refuses_a_clearly_negative_variance_and_keeps_an_exact_zero():
-    from railsusp_nb.core.random import lyapunov_variances
+    from railsusp_nb.core.systems import lyapunov_variances
 
     # an unstable T: the formula gives −W h²/(2λ) < 0, a variance that cannot be
     with pytest.raises(ValueError, match="negative"):

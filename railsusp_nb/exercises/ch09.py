@@ -5,7 +5,7 @@ from __future__ import annotations
 from ..core.bound import gradient_settled, h2_bound, lqg_at_deflection
 from ..core.control import Skyhook, close_loop
 from ..core.design import ride_quality
-from ..core.random import NotStableError
+from ..core.systems import NotStableError
 from ..core.vehicle import MK3, RandomTrack, quarter_car
 from ._framework import Exercise, register
 

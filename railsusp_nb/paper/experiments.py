@@ -13,8 +13,7 @@ from scipy import optimize
 from ..core import _checks
 from ..core.control import Skyhook, close_loop
 from ..core.design import RideQuality, ride_quality, stability_limit
-from ..core.random import NotStableError
-from ..core.systems import simulate
+from ..core.systems import NotStableError, simulate
 from ..core.vehicle import MK3, RandomTrack, VehicleParams, gradient_velocity, quarter_car, step_velocity, time_grid
 from .printed import PAPER_OPERATING_POINT as P
 

@@ -14,8 +14,7 @@ from matplotlib.figure import Figure
 from ..core import _checks
 from ..core.control import ModalSkyhook, close_loop
 from ..core.design import POSITIONS, CoachRideQuality, coach_ride_quality, gradient_entry
-from ..core.random import NotStableError
-from ..core.systems import track_response
+from ..core.systems import NotStableError, track_response
 from ..core.vehicle import MK3_COACH, CoachParams, RandomTrack, side_view
 from .panels import STYLE, Panel, control_layout, instability, readout_table, sig3
 from .widgets import FC_RANGE, cutoff_slider, gain_slider

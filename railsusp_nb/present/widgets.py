@@ -13,7 +13,7 @@ What a student sees, whatever the sliders say:
 * the figure carries a stamp of the design point and its r.m.s. values, so that a static copy (``panel.png()``)
   says what it shows;
 * the time grids are the panel's own: the figure's grid is fixed, and each design is simulated on a step fine
-  enough for its fastest mode (:func:`railsusp_nb.core.systems.response.max_time_step`), the track input held between the
+  enough for its fastest mode (:func:`railsusp_nb.core.systems.max_time_step`), the track input held between the
   figure's samples, so no slider position can ask for a step the student never chose;
 * before the notebook runs, a panel's stored output is one line (:data:`PLACEHOLDER`), not a widget's repr;
 * one update at a time: JupyterLab's kernels may deliver slider messages on more than one thread.
@@ -34,8 +34,7 @@ from matplotlib.figure import Figure
 from ..core import _checks
 from ..core.control import Skyhook, close_loop
 from ..core.design import RideQuality, SweepResult, ride_quality
-from ..core.random import NotStableError
-from ..core.systems import LinearModel, Mode, frequency_response, max_time_step, modes, simulate
+from ..core.systems import LinearModel, Mode, NotStableError, frequency_response, max_time_step, modes, simulate
 from ..core.vehicle import MK3, RandomTrack, VehicleParams, gradient_velocity, quarter_car, time_grid
 from ..paper.printed import PAPER_OPERATING_POINT
 from .figure_marks import acc_label, mark_passive, percent_g

@@ -51,8 +51,8 @@ from scipy import linalg, optimize
 from .. import _checks
 from ..control import Controller, close_loop, evaluate
 from ..design import RIDE_OUTPUTS, RideQuality
-from ..random import NotStableError, track_relative
-from ..systems import LinearModel, Response, interconnect, rename, simulate, uniform_step, zoh_filter
+from ..random import track_relative
+from ..systems import LinearModel, NotStableError, Response, interconnect, rename, simulate, uniform_step, zoh_filter
 from ..threads import single_threaded
 from ..units import G_STANDARD, RmsDisplay
 from ..vehicle import RandomTrack, VehicleParams, quarter_car
@@ -327,7 +327,7 @@ def simulate_with_noise(system: LinearModel, t: np.ndarray, zd_t: np.ndarray, in
                         ) -> Response:
     """:func:`railsusp_nb.simulate` of ``system`` driven by the track velocity ``zd_t`` [m/s] and by the samples
     ``inputs`` of each of its inputs (e.g. :meth:`SensorNoise.sample`), each held over a step: by linearity, the
-    track's response plus one zero-order-hold response per input (:func:`railsusp_nb.core.systems.response.zoh_filter`)."""
+    track's response plus one zero-order-hold response per input (:func:`railsusp_nb.core.systems.zoh_filter`)."""
     __tracebackhide__ = True
     response = simulate(system, t, zd_t)
     _checks.instance("inputs", inputs, Mapping, "a mapping of input names to arrays")

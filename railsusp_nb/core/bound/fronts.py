@@ -20,7 +20,7 @@ import numpy as np
 from .. import _checks
 from ..control import Skyhook
 from ..design import ride_quality, sweep
-from ..random import NotStableError
+from ..systems import NotStableError
 from ..threads import single_threaded
 from ..units import RmsDisplay
 from ..vehicle import RandomTrack, VehicleParams

@@ -52,11 +52,10 @@ from scipy import optimize
 
 from .. import _checks
 from ..comfort import weighted_system, weighting_filter, weighting_name as _weighting_name
-from ..control import (Controller, Evaluation, LQProblem, Signal, close_loop, covariance, evaluate, solve_multipliers,
-                       stable_schur)
+from ..control import Controller, Evaluation, LQProblem, Signal, close_loop, evaluate, solve_multipliers
 from ..design import gradient_peak
-from ..random import NotStableError, track_relative
-from ..systems import LinearModel, series
+from ..random import track_relative
+from ..systems import LIFT_TOLERANCE, LinearModel, NotStableError, covariance, lifts_rigidly, series, stable_schur
 from ..threads import single_threaded
 from ..units import RmsDisplay
 from ..vehicle import RandomTrack, VehicleParams, quarter_car
@@ -262,12 +261,12 @@ def h2_problem(params: VehicleParams, track: RandomTrack, weighting: str | None,
     (track_state,) = system.tracks.values()
     keep = np.arange(len(system.states)) != system.state_index(track_state)
     e = system.lift
-    if np.abs(system.A @ e).max() > 1e-9 * np.abs(system.A).max():
+    if not lifts_rigidly(system.A, e):
         raise ValueError("lifting the design plant with the track is not an equilibrium (A e != 0)")
 
     def signal(name: str, output: str) -> Signal:
         i = system.output_index(output)
-        if abs(system.C[i] @ e) > 1e-9 * np.abs(system.C[i]).max() or system.H[i, 0] != 0.0:
+        if abs(system.C[i] @ e) > LIFT_TOLERANCE * np.abs(system.C[i]).max() or system.H[i, 0] != 0.0:
             raise ValueError(f"output {output!r} has no finite stationary variance on the random track")
         return Signal(name, system.C[i, keep].copy(), float(system.D[i, 0]))
 

@@ -27,8 +27,7 @@ from scipy import optimize
 from .. import _checks
 from ..control import Controller
 from ..design import ride_quality
-from ..random import NotStableError, stable
-from ..systems import LinearModel, interconnect, rename
+from ..systems import LinearModel, NotStableError, interconnect, lifts_rigidly, rename, stable
 from ..threads import single_threaded
 from ..units import RmsDisplay
 from ..vehicle import RANGES, RandomTrack, VehicleParams, quarter_car
@@ -83,7 +82,7 @@ def loop_at_actuator(model: LinearModel, controller: Controller) -> tuple[np.nda
     block = _block(model, controller)
     broken = interconnect(model, rename(block, outputs={"f_act": "f_ctrl"}))
     keep = np.array([s not in broken.tracks.values() for s in broken.states])
-    if np.abs(broken.A @ broken.lift).max() > 1e-9 * np.abs(broken.A).max():
+    if not lifts_rigidly(broken.A, broken.lift):
         raise ValueError(f"controller = {controller!r:.100} feeds back an absolute displacement: lifting the loop "
                          "with the track is not an equilibrium, so it has no track-relative loop to cut; valid: a "
                          "controller of relative displacements and velocities")

@@ -6,14 +6,13 @@ The room's public face: the rest of the package imports from here, never from it
 
 from __future__ import annotations
 
-from .lq import (Evaluation, InactiveConstraint, LQProblem, Signal, covariance, evaluate, lqr_gain,
-                 observability_gramian, solve_multipliers, stable_schur)
+from .skyhook import (Controller, Skyhook, close_loop, first_order_lag, actuator_stations, station_law,
+                      mirrored_stations, skyhook_law)
 from .modal import ModalSkyhook
-from .skyhook import (Controller, Skyhook, actuator_stations, close_loop, first_order_lag, mirrored_stations,
-                      skyhook_law, station_law)
+from .lq import Signal, LQProblem, Evaluation, InactiveConstraint, lqr_gain, evaluate, solve_multipliers
 
 __all__ = [
     "Controller", "Skyhook", "close_loop", "first_order_lag", "actuator_stations", "station_law", "mirrored_stations",
     "skyhook_law", "ModalSkyhook", "Signal", "LQProblem", "Evaluation", "InactiveConstraint", "lqr_gain", "evaluate",
-    "solve_multipliers", "stable_schur", "covariance", "observability_gramian",
+    "solve_multipliers",
 ]

@@ -34,12 +34,10 @@ from dataclasses import dataclass
 
 import numpy as np
 from scipy import linalg
-from scipy.linalg import lapack
 
-from ..random import NotStableError, stable
+from ..systems import covariance, observability_gramian, stable_schur
 
-__all__ = ["Signal", "LQProblem", "Evaluation", "InactiveConstraint", "lqr_gain", "evaluate", "solve_multipliers",
-           "stable_schur", "covariance", "observability_gramian"]
+__all__ = ["Signal", "LQProblem", "Evaluation", "InactiveConstraint", "lqr_gain", "evaluate", "solve_multipliers"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -98,41 +96,6 @@ class InactiveConstraint(ValueError):
     def __init__(self, index: int) -> None:
         super().__init__(f"constraint {index} is not active")
         self.index = index
-
-
-def _no_sorting(*_: float) -> None:
-    """dgees' eigenvalue-selection callback, unused."""
-
-
-def stable_schur(A: np.ndarray, what: str = "the closed loop") -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Real Schur form ``A = Z T Zᵀ`` and the eigenvalues; :class:`railsusp_nb.NotStableError` unless every
-    eigenvalue decays by the package's one rule (:func:`railsusp_nb.core.random.stationary.stable`)."""
-    T, _, real, imag, Z, _, info = lapack.dgees(_no_sorting, A)
-    if info != 0:
-        raise ValueError(f"the Schur decomposition of {what} failed (LAPACK dgees info = {info})")
-    if not stable(real, np.abs(A).max()):
-        k = int(np.argmax(real))
-        raise NotStableError(f"{what} is not asymptotically stable: eigenvalue {complex(real[k], imag[k]):.6g}")
-    return T, Z, real + 1j * imag
-
-
-def _sylvester(T: np.ndarray, Z: np.ndarray, M: np.ndarray, transpose: str) -> np.ndarray:
-    options = {"tranb": "T"} if transpose == "b" else {"trana": "T"}
-    Y, scale, info = lapack.dtrsyl(T, T, -(Z.T @ M @ Z), **options)
-    if info < 0:
-        raise ValueError(f"the Lyapunov solver rejected its input (LAPACK dtrsyl info = {info})")
-    X = Z @ Y @ Z.T / scale
-    return 0.5 * (X + X.T)
-
-
-def covariance(T: np.ndarray, Z: np.ndarray, M: np.ndarray) -> np.ndarray:
-    """X with A X + X Aᵀ + M = 0, A = Z T Zᵀ (Bartels–Stewart on the given Schur form)."""
-    return _sylvester(T, Z, M, "b")
-
-
-def observability_gramian(T: np.ndarray, Z: np.ndarray, M: np.ndarray) -> np.ndarray:
-    """P with Aᵀ P + P A + M = 0, A = Z T Zᵀ."""
-    return _sylvester(T, Z, M, "a")
 
 
 def lqr_gain(A: np.ndarray, b: np.ndarray, Q: np.ndarray, R: float, N: np.ndarray,

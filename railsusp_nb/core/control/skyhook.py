@@ -30,8 +30,8 @@ from typing import Protocol, runtime_checkable
 import numpy as np
 
 from .. import _checks
-from ..random import NotStableError, delayed_relative, track_relative
-from ..systems import LinearModel, feedback, interconnect, rename, series
+from ..random import delayed_relative, track_relative
+from ..systems import LinearModel, NotStableError, feedback, interconnect, rename, series
 from ..threads import single_threaded
 
 __all__ = ["Controller", "Skyhook", "close_loop", "first_order_lag", "actuator_stations", "station_law",

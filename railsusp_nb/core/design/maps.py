@@ -22,13 +22,12 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.linalg import lapack
 
 from .. import _checks
 from ..comfort import weighting_name as _weighting_name
 from ..control import Skyhook, close_loop
-from ..random import NotStableError, checked_variances, lyapunov_variances, stable as is_stable, track_relative
-from ..systems import uniform_step
+from ..random import track_relative
+from ..systems import NotStableError, checked_variances, lyapunov_variances, schur, stable as is_stable, uniform_step
 from ..threads import single_threaded
 from ..units import GradientDisplay, RmsDisplay
 from ..vehicle import RandomTrack, VehicleParams, gradient_velocity, quarter_car, time_grid, transition_horizon
@@ -124,7 +123,7 @@ def sweep(params: VehicleParams, track: RandomTrack, c_sky: object, fc: object =
 
     Raises ``TypeError``/``ValueError`` for bad arguments. Design points whose closed loop is not asymptotically
     stable are reported with ``stable`` False and NaN values (a map shows the stability boundary instead of
-    failing); the test of stability is the package's one (:data:`railsusp_nb.core.random.stationary.STABILITY_MARGIN`),
+    failing); the test of stability is the package's one (:data:`railsusp_nb.core.systems.lyapunov.STABILITY_MARGIN`),
     so a point is stable here exactly when :func:`railsusp_nb.close_loop` accepts it.
 
     >>> import numpy as np, railsusp_nb as rs
@@ -180,10 +179,6 @@ def _gradient_time(fastest: float, horizon: float) -> np.ndarray:
     return time_grid(horizon, horizon / math.ceil(horizon / min(0.01, limit)))
 
 
-def _no_sorting(*_: float) -> None:
-    """dgees' eigenvalue-selection callback, unused."""
-
-
 def _eigen_variances(values: np.ndarray, V: np.ndarray, g: np.ndarray, C: np.ndarray, intensity: float
                      ) -> tuple[np.ndarray, np.ndarray]:
     """Variances of the rows of ``C`` per point (module docstring), and V⁻¹; points with an ill-conditioned V are
@@ -199,7 +194,7 @@ def _eigen_variances(values: np.ndarray, V: np.ndarray, g: np.ndarray, C: np.nda
     cond = np.linalg.norm(V, axis=(1, 2)) * np.linalg.norm(Vinv, axis=(1, 2))
     for b in np.flatnonzero(cond > _COND_LIMIT):
         A = (V[b] * values[b]) @ Vinv[b]
-        T, _, _, _, Z, _, _ = lapack.dgees(_no_sorting, np.ascontiguousarray(A.real))
+        T, Z, *_ = schur(np.ascontiguousarray(A.real))
         variances[b] = lyapunov_variances(T, Z, g[b], C[b], intensity)
     return variances, Vinv
 

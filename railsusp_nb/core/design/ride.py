@@ -7,7 +7,8 @@ law has an algebraic loop (the ideal law measures ż_v, which has no feedthrough
 actuator lag are strictly proper), so in track-relative coordinates A(c) = A₀ + c·(A₁ − A₀), and likewise g and
 the output rows. The two loops at c = 0 and c = 1 are built once per (vehicle, f_c, ζ, actuator) by the general
 interconnection; a new gain then costs two small matrix sums, one balanced real Schur decomposition
-(:func:`railsusp_nb.core.random.stationary.balanced_schur`) and one triangular Sylvester solve (:func:`railsusp_nb.core.random.stationary.lyapunov_variances`) — no model assembly, no validation of
+(:func:`railsusp_nb.core.systems.lyapunov.schur`) and one triangular Sylvester solve
+(:func:`railsusp_nb.core.systems.lyapunov.lyapunov_variances`) — no model assembly, no validation of
 matrices already checked.
 """
 
@@ -22,8 +23,8 @@ import numpy as np
 from .. import _checks
 from ..comfort import weighted_system, weighting_name as _weighting_name
 from ..control import Controller, Skyhook, close_loop
-from ..random import NotStableError, balanced_schur, lyapunov_variances, stable, stationary_rms, track_relative
-from ..systems import LinearModel, max_time_step, simulate
+from ..random import stationary_rms, track_relative
+from ..systems import LinearModel, NotStableError, lyapunov_variances, max_time_step, schur, simulate, stable
 from ..threads import single_threaded
 from ..units import RmsDisplay
 from ..vehicle import (CoachParams, RandomTrack, VehicleParams, gradient_velocity, quarter_car, time_grid,
@@ -88,7 +89,7 @@ def _skyhook_rms(params: VehicleParams, controller: Skyhook, track: RandomTrack)
     design = skyhook_design(params, controller.fc, controller.zeta, controller.actuator_hz)
     c = controller.c_sky
     A = design.A0 + c * design.dA
-    T, Z, real, imag, balance = balanced_schur(A)
+    T, Z, real, imag, balance = schur(A, balance=True)
     if not stable(real, np.abs(A).max()):
         k = int(np.argmax(real))
         raise NotStableError(f"{controller} gives a closed loop that is not asymptotically stable: eigenvalue "

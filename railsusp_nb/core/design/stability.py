@@ -7,7 +7,7 @@ from collections.abc import Callable
 
 from .. import _checks
 from ..control import Controller, close_loop
-from ..random import NotStableError
+from ..systems import NotStableError
 from ..threads import single_threaded
 from ..vehicle import VehicleParams, quarter_car
 

@@ -8,17 +8,15 @@ The room's public face: the rest of the package imports from here, never from it
 from __future__ import annotations
 
 from .crosscheck import SimulatedRms, rms_from_psd, rms_from_simulation
-from .delayed import DelayedForm, delayed_form, impulse_terms, refusals
+from .delayed import DelayedForm, delayed_form, delayed_relative, delayed_rms, impulse_terms, refusals
 from .delayed_spectrum import Spectrum, exact_factors, spectral_variances, spectrum, transfer
 from .pade import PadeLesson, PadeOrder, pade_coefficients, pade_factors, pade_lesson, pade_realisation, pade_variances
 from .psd import output_psd
-from .stationary import (STABILITY_MARGIN, NotStableError, TrackRelative, balanced_schur, checked_variances,
-                         delayed_relative, lyapunov_variances, stable, stationary_rms, track_relative)
+from .stationary import TrackRelative, stationary_rms, track_relative
 
 __all__ = [
-    "NotStableError", "TrackRelative", "track_relative", "delayed_relative", "stationary_rms", "stable",
-    "STABILITY_MARGIN", "balanced_schur", "lyapunov_variances", "checked_variances", "DelayedForm", "delayed_form",
-    "refusals", "impulse_terms", "Spectrum", "spectrum", "exact_factors", "transfer", "spectral_variances",
-    "output_psd", "pade_coefficients", "pade_factors", "pade_realisation", "pade_variances", "PadeOrder",
-    "PadeLesson", "pade_lesson", "rms_from_psd", "SimulatedRms", "rms_from_simulation",
+    "TrackRelative", "track_relative", "stationary_rms", "DelayedForm", "delayed_form", "delayed_relative",
+    "refusals", "impulse_terms", "delayed_rms", "Spectrum", "spectrum", "exact_factors", "transfer",
+    "spectral_variances", "output_psd", "pade_coefficients", "pade_factors", "pade_realisation", "pade_variances",
+    "PadeOrder", "PadeLesson", "pade_lesson", "rms_from_psd", "SimulatedRms", "rms_from_simulation",
 ]

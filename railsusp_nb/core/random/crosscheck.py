@@ -15,10 +15,10 @@ from .. import _checks
 from ..systems import LinearModel, modes, simulate, wheelset_delays
 from ..threads import single_threaded
 from ..vehicle import RandomTrack, time_grid
-from .delayed import refusals
+from .delayed import delayed_relative, refusals
 from .delayed_spectrum import spectral_variances
 from .psd import output_psd
-from .stationary import delayed_relative, track_relative
+from .stationary import track_relative
 
 __all__ = ["rms_from_psd", "SimulatedRms", "rms_from_simulation"]
 

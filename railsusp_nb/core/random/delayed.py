@@ -31,15 +31,18 @@ round-off; no Padé approximation anywhere.
 
 from __future__ import annotations
 
+import weakref
 from dataclasses import dataclass
 
 import numpy as np
 from scipy import linalg
-from scipy.linalg import lapack
 
-from ..systems import LinearModel
+from .. import _checks
+from ..systems import (LIFT_TOLERANCE, LinearModel, checked_variances, lifts_rigidly, refuse_unstable, schur,
+                       schur_quadratic, wheelset_delays)
+from ..vehicle import RandomTrack
 
-__all__ = ["DelayedForm", "delayed_form", "refusals", "impulse_terms"]
+__all__ = ["DelayedForm", "delayed_form", "delayed_relative", "refusals", "impulse_terms", "delayed_rms"]
 
 _WALK = ("it follows the absolute rail height, a random walk with no stationary variance (use a relative quantity "
          "such as a deflection, or a velocity or acceleration)")
@@ -71,10 +74,6 @@ class DelayedForm:
     imag: np.ndarray
 
 
-def _no_sorting(*_: float) -> None:
-    """dgees' eigenvalue-selection callback, unused (no reordering is asked for)."""
-
-
 def delayed_form(system: LinearModel) -> DelayedForm:
     """The track-relative form of ``system`` (module docstring). Raises ``ValueError`` naming what the construction
     needs and the system lacks: a track state per disturbance that integrates it and nothing else, and a rigid lift
@@ -90,21 +89,17 @@ def delayed_form(system: LinearModel) -> DelayedForm:
         if np.any(A[i] != 0.0) or np.any(system.B[i] != 0.0) or np.any(system.G[i] != np.eye(p)[j]) or e[i] != 1.0:
             raise ValueError(f"track state {system.states[i]!r} must integrate disturbance "
                              f"{system.disturbances[j]!r} and nothing else, with lift 1")
-    scale = np.abs(A).max()
-    if np.abs(A @ e).max() > 1e-9 * scale:
+    if not lifts_rigidly(A, e):
         raise ValueError("lifting the whole system with the rails is not an equilibrium (A e != 0): is it tied to "
                          "fixed ground, or does a controller feed back an absolute displacement? Track-relative "
                          "coordinates need a rigid translation with the track")
     v = np.setdiff1d(np.arange(len(system.states)), t)
     Av = A[np.ix_(v, v)]
     # displacements [m] beside forces [N] (an actuator lag) cost the Lyapunov solution digits unless balanced
-    sc = linalg.matrix_balance(Av, permute=False, separate=True)[1][0]
-    Av = Av * sc[None, :] / sc[:, None]
-    T, _, real, imag, Z, _, info = lapack.dgees(_no_sorting, np.ascontiguousarray(Av))
-    if info != 0:
-        raise ValueError(f"the Schur decomposition failed (LAPACK dgees info = {info})")
+    T, Z, real, imag, sc = schur(Av, balance=True)
+    Av = Av * sc[None, :] / sc[:, None]          # the balanced matrix itself: powers of 2, exact
     C = system.C
-    walks = np.abs(C @ e) > 1e-9 * np.maximum(np.abs(C).max(axis=1, initial=0.0), 1.0)
+    walks = np.abs(C @ e) > LIFT_TOLERANCE * np.maximum(np.abs(C).max(axis=1, initial=0.0), 1.0)
     return DelayedForm(A=Av, a=A[np.ix_(v, t)] / sc[:, None], g=system.G[v] / sc[:, None], e=e[v] / sc,
                        C=C[:, v] * sc[None, :], Ct=C[:, t], H=system.H, walks=walks, outputs=system.outputs,
                        T=T, Z=Z, real=real, imag=imag)
@@ -148,3 +143,45 @@ def impulse_terms(form: DelayedForm, tau: np.ndarray, rows: np.ndarray) -> tuple
         x = end + p + form.g[:, tau == stop].sum(axis=1)
     Q += np.outer(x, x)
     return Q, cross
+
+
+_DELAYED: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
+def delayed_relative(system: LinearModel) -> DelayedForm:
+    """``system``, a vehicle on several wheelsets, in the track-relative coordinates of
+    :mod:`railsusp_nb.core.random.delayed` about its leading rail; :class:`NotStableError` if the vehicle on fixed rails
+    is not asymptotically stable. Memoised per system (systems are immutable)."""
+    __tracebackhide__ = True
+    _checks.instance("system", system, LinearModel, "a LinearModel, e.g. railsusp_nb.side_view(railsusp_nb.MK3_COACH)")
+    form = _DELAYED.get(system)
+    if form is None:
+        form = delayed_form(system)
+        refuse_unstable(form.real, form.imag, np.abs(system.A).max(), "the system (track-relative)")
+        _DELAYED[system] = form
+    return form
+
+
+def delayed_rms(system: LinearModel, track: RandomTrack, outputs: str | tuple[str, ...] | None = None
+                ) -> dict[str, float]:
+    """The stationary r.m.s. [SI] of ``outputs`` (a name, names, or ``None``: every output that has one) of
+    ``system``, a vehicle on several wheelsets, on ``track`` at its speed, by the closed form (module docstring):
+    the delays, the track-relative form, the refusals, the impulse terms and one Lyapunov solution. What
+    :func:`railsusp_nb.stationary_rms` answers for such a system."""
+    __tracebackhide__ = True
+    tau = wheelset_delays(system, track.speed)
+    form = delayed_relative(system)
+    refused = refusals(form, tau)
+    wanted = (tuple(n for n in system.outputs if n not in refused) if outputs is None
+              else _checks.names("outputs", outputs, system.outputs))
+    for name in wanted:
+        if name in refused:
+            raise ValueError(f"output {name!r} has no finite stationary r.m.s.: {refused[name]}")
+    rows = np.array([system.output_index(n) for n in wanted], dtype=int)
+    Q, cross = impulse_terms(form, tau, rows)
+    quadratic, size = schur_quadratic(form.T, form.Z, -(form.Z.T @ Q @ form.Z), form.C[rows])
+    W = track.intensity
+    variances = W * (quadratic + cross)
+    if np.any(variances <= 0.0):
+        variances = checked_variances(variances, W * (size + np.abs(cross)))
+    return dict(zip(wanted, np.sqrt(variances).tolist()))

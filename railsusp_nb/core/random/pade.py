@@ -21,12 +21,12 @@ import numpy as np
 from scipy import linalg
 
 from .. import _checks
-from ..systems import LinearModel, wheelset_delays
+from ..systems import LinearModel, covariance, schur, wheelset_delays
 from ..threads import single_threaded
 from ..vehicle import RandomTrack
-from .delayed import DelayedForm
+from .delayed import DelayedForm, delayed_relative
 from .delayed_spectrum import exact_factors, spectrum, transfer
-from .stationary import delayed_relative, stationary_rms
+from .stationary import stationary_rms
 
 __all__ = ["pade_coefficients", "pade_factors", "pade_realisation", "pade_variances", "PadeOrder", "PadeLesson",
            "pade_lesson"]
@@ -90,8 +90,8 @@ def pade_variances(form: DelayedForm, tau: np.ndarray, intensity: float, rows: n
     A = np.block([[form.A, np.hstack(couplings)], [np.zeros((size, n)), linalg.block_diag(*blocks)]])
     b = np.concatenate([g, *inputs])
     C = np.hstack([form.C[rows], *outputs])
-    balanced, (scale, _) = linalg.matrix_balance(A, permute=False, separate=True)
-    P = linalg.solve_continuous_lyapunov(balanced, -intensity * np.outer(b / scale, b / scale))
+    T, Z, _, _, scale = schur(A, balance=True, what="the Padé model")
+    P = covariance(T, Z, intensity * np.outer(b / scale, b / scale))
     C = C * scale[None, :]
     return ((C @ P) * C).sum(axis=1)
 

@@ -7,18 +7,23 @@ The room's public face: the rest of the package imports from here, never from it
 
 from __future__ import annotations
 
-from .blocked import run
-from .delays import delay_step, wheelset_delays, whole_sample_shifts
+from .model import ROLES, LinearModel, pair_owner
+from .joining import interconnect, series, feedback, rename, with_outputs
+from .lyapunov import (NotStableError, STABILITY_MARGIN, LIFT_TOLERANCE, stable, Schur, schur, stable_schur,
+                       refuse_unstable, schur_quadratic, lyapunov_variances, checked_variances, covariance,
+                       observability_gramian, lifts_rigidly)
+from .delays import wheelset_delays, whole_sample_shifts, delay_step
 from .eigenmodes import Mode, modes
 from .frequency import frequency_response, track_response
-from .hold import HOLDS, HeldFilter, PolynomialHold, held_filter
-from .joining import feedback, interconnect, rename, series, with_outputs
-from .model import ROLES, LinearModel, pair_owner
-from .response import Response, discretise, max_time_step, simulate, uniform_step, zoh_filter
+from .blocked import run
+from .hold import PolynomialHold, HOLDS, HeldFilter, held_filter
+from .response import Response, simulate, discretise, max_time_step, uniform_step, zoh_filter
 
 __all__ = [
     "ROLES", "LinearModel", "pair_owner", "interconnect", "series", "feedback", "rename", "with_outputs",
-    "wheelset_delays", "whole_sample_shifts", "delay_step", "Mode", "modes", "frequency_response", "track_response",
-    "run", "PolynomialHold", "HOLDS", "HeldFilter", "held_filter", "Response", "simulate", "discretise",
-    "max_time_step", "uniform_step", "zoh_filter",
+    "NotStableError", "STABILITY_MARGIN", "LIFT_TOLERANCE", "stable", "Schur", "schur", "stable_schur",
+    "refuse_unstable", "schur_quadratic", "lyapunov_variances", "checked_variances", "covariance",
+    "observability_gramian", "lifts_rigidly", "wheelset_delays", "whole_sample_shifts", "delay_step", "Mode", "modes",
+    "frequency_response", "track_response", "run", "PolynomialHold", "HOLDS", "HeldFilter", "held_filter", "Response",
+    "simulate", "discretise", "max_time_step", "uniform_step", "zoh_filter",
 ]

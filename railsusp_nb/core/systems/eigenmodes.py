@@ -52,7 +52,7 @@ class Mode:
     |λ|/2π its corner frequency) or ``"rigid"`` (λ = 0: a rigid translation with the rail, an integrator, not a
     vibration). ``damping``, ``damped_hz`` and ``time_constant`` are ``None`` where they do not apply — never NaN.
     ``owner`` is where the mode lives (see the module docstring): a coordinate or block, or on a symmetric vehicle
-    an owner and its mirror image (:func:`railsusp_nb.core.systems.model.pair_owner`, ``"z_b1+z_b2"``), whose mode then has
+    an owner and its mirror image (:func:`railsusp_nb.core.systems.pair_owner`, ``"z_b1+z_b2"``), whose mode then has
     the ``shape`` ``"in phase"`` or ``"anti-phase"`` (``None`` otherwise); ``label`` its description,
     ``participation`` the share of each owner (summing to 1); ``mostly`` the label of the owner with the largest
     share when the mode's own owner has under half of that (a strongly mixed mode, named after an owner it shares:
