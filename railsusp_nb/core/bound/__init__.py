@@ -6,14 +6,14 @@ The room's public face: the rest of the package imports from here, never from it
 
 from __future__ import annotations
 
-from .optimal import (STATE_SIGNALS, StateFeedback, Bound, h2_bound, least_deflection, gradient_bound, gradient_settled,
-                      h2_problem, Q_RANGE, deflection_range, check_deflection, bound_arguments, solve_bound,
-                      checked_budgets)
-from .fronts import (BoundFront, bound_front, SkyhookFront, skyhook_front, SKYHOOK_FAMILIES, skyhook_fronts, Headline,
-                     headline, REFERENCE_SKYHOOK)
-from .estimation import (SensorNoise, LQG, lqg_at_deflection, with_sensor_noise, noisy_rms, noisy_ride_quality,
-                         simulate_with_noise, NoiseSweep, noise_sweep, MEASURES, RECOVERY_MAX)
-from .robustness import Margins, loop_at_actuator, margins, ParameterCase, parameter_errors, RecoveryRow, recovery_sweep
+from .estimation import (LQG, MEASURES, RECOVERY_MAX, NoiseSweep, SensorNoise, lqg_at_deflection, noise_sweep,
+                         noisy_ride_quality, noisy_rms, simulate_with_noise, with_sensor_noise)
+from .fronts import (REFERENCE_SKYHOOK, SKYHOOK_FAMILIES, BoundFront, Headline, SkyhookFront, bound_front, headline,
+                     skyhook_front, skyhook_fronts)
+from .optimal import (Q_RANGE, STATE_SIGNALS, Bound, StateFeedback, bound_arguments, check_deflection, checked_budgets,
+                      deflection_range, gradient_bound, gradient_settled, h2_bound, h2_problem, least_deflection,
+                      solve_bound)
+from .robustness import Margins, ParameterCase, RecoveryRow, loop_at_actuator, margins, parameter_errors, recovery_sweep
 
 __all__ = [
     "STATE_SIGNALS", "StateFeedback", "Bound", "h2_bound", "least_deflection", "gradient_bound", "gradient_settled",

@@ -6,10 +6,10 @@ The room's public face: the rest of the package imports from here, never from it
 
 from __future__ import annotations
 
-from .skyhook import (Controller, Skyhook, close_loop, first_order_lag, actuator_stations, station_law,
-                      mirrored_stations, skyhook_law)
+from .lq import Evaluation, InactiveConstraint, LQProblem, Signal, evaluate, lqr_gain, solve_multipliers
 from .modal import ModalSkyhook
-from .lq import Signal, LQProblem, Evaluation, InactiveConstraint, lqr_gain, evaluate, solve_multipliers
+from .skyhook import (Controller, Skyhook, actuator_stations, close_loop, first_order_lag, mirrored_stations,
+                      skyhook_law, station_law)
 
 __all__ = [
     "Controller", "Skyhook", "close_loop", "first_order_lag", "actuator_stations", "station_law", "mirrored_stations",

@@ -7,17 +7,17 @@ The room's public face: the rest of the package imports from here, never from it
 
 from __future__ import annotations
 
-from .model import ROLES, LinearModel, pair_owner
-from .joining import interconnect, series, feedback, rename, with_outputs
-from .lyapunov import (NotStableError, STABILITY_MARGIN, LIFT_TOLERANCE, stable, Schur, schur, stable_schur,
-                       refuse_unstable, schur_quadratic, lyapunov_variances, checked_variances, covariance,
-                       observability_gramian, lifts_rigidly)
-from .delays import wheelset_delays, whole_sample_shifts, delay_step
+from .blocked import run
+from .delays import delay_step, wheelset_delays, whole_sample_shifts
 from .eigenmodes import Mode, modes
 from .frequency import frequency_response, track_response
-from .blocked import run
-from .hold import PolynomialHold, HOLDS, HeldFilter, held_filter
-from .response import Response, simulate, discretise, max_time_step, uniform_step, zoh_filter
+from .hold import HOLDS, HeldFilter, PolynomialHold, held_filter
+from .joining import feedback, interconnect, rename, series, with_outputs
+from .lyapunov import (LIFT_TOLERANCE, STABILITY_MARGIN, NotStableError, Schur, checked_variances, covariance,
+                       lifts_rigidly, lyapunov_variances, observability_gramian, refuse_unstable, schur,
+                       schur_quadratic, stable, stable_schur)
+from .model import ROLES, LinearModel, pair_owner
+from .response import Response, discretise, max_time_step, simulate, uniform_step, zoh_filter
 
 __all__ = [
     "ROLES", "LinearModel", "pair_owner", "interconnect", "series", "feedback", "rename", "with_outputs",

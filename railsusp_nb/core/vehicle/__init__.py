@@ -7,12 +7,12 @@ The room's public face: the rest of the package imports from here, never from it
 
 from __future__ import annotations
 
-from .params import VehicleParams, MK3, RANGES
-from .coach_params import (CoachParams, coach_from_quarter_car, MK3_COACH, MANCHESTER_BENCHMARK, COACH_RANGES,
-                           AIR_SPRING, SIMPLE_SECONDARY)
-from .models import quarter_car, side_view
+from .coach_params import (AIR_SPRING, COACH_RANGES, MANCHESTER_BENCHMARK, MK3_COACH, SIMPLE_SECONDARY, CoachParams,
+                           coach_from_quarter_car)
 from .geometry import geometric_filters
-from .track import step_velocity, gradient_velocity, transition_horizon, RandomTrack, time_grid, MAX_SPEED, MAX_SAMPLES
+from .models import quarter_car, side_view
+from .params import MK3, RANGES, VehicleParams
+from .track import MAX_SAMPLES, MAX_SPEED, RandomTrack, gradient_velocity, step_velocity, time_grid, transition_horizon
 
 __all__ = [
     "VehicleParams", "MK3", "RANGES", "CoachParams", "coach_from_quarter_car", "MK3_COACH", "MANCHESTER_BENCHMARK",
