@@ -86,7 +86,7 @@ def panel_update() -> None:
             for output in ("zdd_c", "zdd_front", "zdd_rear"):
                 ax_psd.loglog(f, rs.output_psd(model, TRACK, output, f))
         for c in (None, controller):
-            run = rs.gradient_entry(rs.MK3_COACH, c, TRACK, horizon=20.0)
+            run = rs.gradient_entry(rs.MK3_COACH, c, TRACK, transition=rs.GradientTransition(horizon=20.0))
             ax_grad.plot(run.t, run["defl_front"])
             ax_grad.plot(run.t, run["defl_rear"])
         fig.savefig(io.BytesIO(), format="png")

@@ -48,8 +48,9 @@ from .core.random import (SimulatedRms, output_psd, pade_lesson, rms_from_psd, r
 from .core.systems import (ROLES, LinearModel, Mode, NotStableError, Response, delay_step, feedback, frequency_response,
                            interconnect, modes, series, simulate, track_response)
 from .core.units import G_STANDARD
-from .core.vehicle import (MANCHESTER_BENCHMARK, MK3, MK3_COACH, CoachParams, RandomTrack, VehicleParams,
-                           geometric_filters, gradient_velocity, quarter_car, side_view, step_velocity, time_grid)
+from .core.vehicle import (MANCHESTER_BENCHMARK, MK3, MK3_COACH, CoachParams, GradientTransition, RandomTrack,
+                           VehicleParams, geometric_filters, gradient_velocity, quarter_car, side_view, step_velocity,
+                           time_grid)
 from .present.report import text_table
 
 __all__ = [
@@ -64,6 +65,7 @@ __all__ = [
     "EXAMPLE_RIDE",
     "G_STANDARD",
     "GainErrorTable",
+    "GradientTransition",
     "Headline",
     "LQG",
     "LinearModel",

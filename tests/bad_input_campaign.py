@@ -18,7 +18,6 @@ import math
 import os
 import shutil
 import signal
-import sys
 import tempfile
 import time
 import traceback
@@ -564,15 +563,23 @@ for _p, _vals in (
 refuse("gradient_peak", "controller='x'", lambda: GP(MK3, "x", TRACK), "controller", "x")
 refuse("gradient_peak", "params=None", lambda: GP(None, SKY, TRACK), "params")
 refuse("gradient_peak", "unstable controller", lambda: GP(MK3, rs.Skyhook(1e8), TRACK), ("controller", "c_sky"))
-accept("gradient_peak", "quarter car, horizon=1", lambda: GP(MK3, SKY, TRACK, horizon=1.0))
-accept("gradient_peak", "gradient=-0.01", lambda: GP(MK3, SKY, TRACK, gradient=-0.01, horizon=5.0))
+accept(
+    "gradient_peak",
+    "quarter car, horizon=1",
+    lambda: GP(MK3, SKY, TRACK, transition=rs.GradientTransition(horizon=1.0)),
+)
+accept(
+    "gradient_peak",
+    "gradient=-0.01",
+    lambda: GP(MK3, SKY, TRACK, transition=rs.GradientTransition(gradient=-0.01, horizon=5.0)),
+)
 
 
 def _coach_peak_full(V, ctrl):
     """Reference: horizon long enough for the last wheelset to meet the gradient and settle."""
     tr = rs.RandomTrack(2.5e-7, V)
     delay = 2 * (COACH.l + COACH.a) / V
-    return GP(COACH, ctrl, tr, horizon=min(3600.0, delay + 60.0))
+    return GP(COACH, ctrl, tr, transition=rs.GradientTransition(horizon=min(3600.0, delay + 60.0)))
 
 
 _MSKY_IDEAL = rs.ModalSkyhook(3e4, 3e4, fc=None)
@@ -587,27 +594,76 @@ accept(
         f"the gradient (the default horizon 30 s ends before the rear bogie climbs)"
     ),
 )
-accept("gradient_peak", "coach 31 m/s", lambda: GP(COACH, MSKY, TRACK, horizon=5.0))
+accept("gradient_peak", "coach 31 m/s", lambda: GP(COACH, MSKY, TRACK, transition=rs.GradientTransition(horizon=5.0)))
 
 GE = rs.gradient_entry
-refuse("gradient_entry", "params=VehicleParams", lambda: GE(MK3, None, TRACK, horizon=2.0), "params")
-for _label, _v in (("0.5", 0.5), ("0", 0.0), ("NaN", NAN), ("-5", -5.0), ("1e4 (> 1 h)", 1e4), ("str", "5")):
-    refuse("gradient_entry", f"horizon={_label}", (lambda v=_v: GE(COACH, None, TRACK, horizon=v)), "horizon", _v)
-refuse("gradient_entry", "gradient=0.2", lambda: GE(COACH, None, TRACK, gradient=0.2, horizon=2.0), "gradient", 0.2)
-refuse("gradient_entry", "gradient=0", lambda: GE(COACH, None, TRACK, gradient=0.0, horizon=2.0), "gradient", 0.0)
 refuse(
-    "gradient_entry", "accel_limit=0", lambda: GE(COACH, None, TRACK, accel_limit=0.0, horizon=2.0), "accel_limit", 0.0
+    "gradient_entry",
+    "params=VehicleParams",
+    lambda: GE(MK3, None, TRACK, transition=rs.GradientTransition(horizon=2.0)),
+    "params",
 )
-refuse("gradient_entry", "controller=Skyhook-like string", lambda: GE(COACH, "modal", TRACK, horizon=2.0), "controller")
-refuse("gradient_entry", "track=None", lambda: GE(COACH, None, None, horizon=2.0), "track")
-accept("gradient_entry", "horizon=1 (documented minimum)", lambda: GE(COACH, None, TRACK, horizon=1.0))
+for _label, _v in (("0.5", 0.5), ("0", 0.0), ("NaN", NAN), ("-5", -5.0), ("1e4 (> 1 h)", 1e4), ("str", "5")):
+    refuse(
+        "gradient_entry",
+        f"horizon={_label}",
+        (lambda v=_v: GE(COACH, None, TRACK, transition=rs.GradientTransition(horizon=v))),
+        "horizon",
+        _v,
+    )
+refuse(
+    "gradient_entry",
+    "gradient=0.2",
+    lambda: GE(COACH, None, TRACK, transition=rs.GradientTransition(gradient=0.2, horizon=2.0)),
+    "gradient",
+    0.2,
+)
+refuse(
+    "gradient_entry",
+    "gradient=0",
+    lambda: GE(COACH, None, TRACK, transition=rs.GradientTransition(gradient=0.0, horizon=2.0)),
+    "gradient",
+    0.0,
+)
+refuse(
+    "gradient_entry",
+    "accel_limit=0",
+    lambda: GE(COACH, None, TRACK, transition=rs.GradientTransition(accel_limit=0.0, horizon=2.0)),
+    "accel_limit",
+    0.0,
+)
+refuse(
+    "gradient_entry",
+    "controller=Skyhook-like string",
+    lambda: GE(COACH, "modal", TRACK, transition=rs.GradientTransition(horizon=2.0)),
+    "controller",
+)
+refuse(
+    "gradient_entry",
+    "track=None",
+    lambda: GE(COACH, None, None, transition=rs.GradientTransition(horizon=2.0)),
+    "track",
+)
 accept(
-    "gradient_entry", "speed 0.5 m/s, horizon 5 s", lambda: GE(COACH, MSKY, rs.RandomTrack(2.5e-7, 0.5), horizon=5.0)
+    "gradient_entry",
+    "horizon=1 (documented minimum)",
+    lambda: GE(COACH, None, TRACK, transition=rs.GradientTransition(horizon=1.0)),
 )
 accept(
-    "gradient_entry", "speed 0.1 m/s, horizon 1 s", lambda: GE(COACH, None, rs.RandomTrack(2.5e-7, 0.1), horizon=1.0)
+    "gradient_entry",
+    "speed 0.5 m/s, horizon 5 s",
+    lambda: GE(COACH, MSKY, rs.RandomTrack(2.5e-7, 0.5), transition=rs.GradientTransition(horizon=5.0)),
 )
-accept("gradient_entry", "speed 150 m/s", lambda: GE(COACH, MSKY, rs.RandomTrack(2.5e-7, 150.0), horizon=2.0))
+accept(
+    "gradient_entry",
+    "speed 0.1 m/s, horizon 1 s",
+    lambda: GE(COACH, None, rs.RandomTrack(2.5e-7, 0.1), transition=rs.GradientTransition(horizon=1.0)),
+)
+accept(
+    "gradient_entry",
+    "speed 150 m/s",
+    lambda: GE(COACH, MSKY, rs.RandomTrack(2.5e-7, 150.0), transition=rs.GradientTransition(horizon=2.0)),
+)
 
 
 def _all_wheelsets_entered(r, V):
@@ -631,46 +687,146 @@ accept(
 
 SW, SWP = rs.sweep, rs.sweep_points
 for _ep, _f in (("sweep", SW), ("sweep_points", SWP)):
-    refuse(_ep, "c_sky empty", (lambda f=_f: f(MK3, TRACK, [], fc=[0.1], horizon=2.0)), "c_sky")
-    refuse(_ep, "c_sky with NaN", (lambda f=_f: f(MK3, TRACK, [0, NAN], fc=[0.1], horizon=2.0)), "c_sky")
-    refuse(_ep, "c_sky negative", (lambda f=_f: f(MK3, TRACK, [-1e4, 0], fc=[0.1], horizon=2.0)), "c_sky")
-    refuse(_ep, "c_sky 2-D", (lambda f=_f: f(MK3, TRACK, [[0, 1e4]], fc=[0.1], horizon=2.0)), "c_sky")
-    refuse(_ep, "c_sky string", (lambda f=_f: f(MK3, TRACK, "0,1e4", fc=[0.1], horizon=2.0)), "c_sky")
-    refuse(_ep, "c_sky=1e12 (out of range)", (lambda f=_f: f(MK3, TRACK, [0, 1e12], fc=[0.1], horizon=2.0)), "c_sky")
-    refuse(_ep, "fc=[0]", (lambda f=_f: f(MK3, TRACK, [0, 1e4], fc=[0.0], horizon=2.0)), "fc")
-    refuse(_ep, "fc=[NaN]", (lambda f=_f: f(MK3, TRACK, [0, 1e4], fc=[NAN], horizon=2.0)), "fc")
-    refuse(_ep, "fc=[] (empty)", (lambda f=_f: f(MK3, TRACK, [0, 1e4], fc=[], horizon=2.0)), "fc")
-    refuse(_ep, "zeta=0", (lambda f=_f: f(MK3, TRACK, [0, 1e4], fc=[0.1], zeta=0.0, horizon=2.0)), "zeta", 0.0)
-    refuse(_ep, "zeta=NaN", (lambda f=_f: f(MK3, TRACK, [0, 1e4], fc=[0.1], zeta=NAN, horizon=2.0)), "zeta")
+    refuse(
+        _ep,
+        "c_sky empty",
+        (lambda f=_f: f(MK3, TRACK, [], fc=[0.1], transition=rs.GradientTransition(horizon=2.0))),
+        "c_sky",
+    )
+    refuse(
+        _ep,
+        "c_sky with NaN",
+        (lambda f=_f: f(MK3, TRACK, [0, NAN], fc=[0.1], transition=rs.GradientTransition(horizon=2.0))),
+        "c_sky",
+    )
+    refuse(
+        _ep,
+        "c_sky negative",
+        (lambda f=_f: f(MK3, TRACK, [-1e4, 0], fc=[0.1], transition=rs.GradientTransition(horizon=2.0))),
+        "c_sky",
+    )
+    refuse(
+        _ep,
+        "c_sky 2-D",
+        (lambda f=_f: f(MK3, TRACK, [[0, 1e4]], fc=[0.1], transition=rs.GradientTransition(horizon=2.0))),
+        "c_sky",
+    )
+    refuse(
+        _ep,
+        "c_sky string",
+        (lambda f=_f: f(MK3, TRACK, "0,1e4", fc=[0.1], transition=rs.GradientTransition(horizon=2.0))),
+        "c_sky",
+    )
+    refuse(
+        _ep,
+        "c_sky=1e12 (out of range)",
+        (lambda f=_f: f(MK3, TRACK, [0, 1e12], fc=[0.1], transition=rs.GradientTransition(horizon=2.0))),
+        "c_sky",
+    )
+    refuse(
+        _ep,
+        "fc=[0]",
+        (lambda f=_f: f(MK3, TRACK, [0, 1e4], fc=[0.0], transition=rs.GradientTransition(horizon=2.0))),
+        "fc",
+    )
+    refuse(
+        _ep,
+        "fc=[NaN]",
+        (lambda f=_f: f(MK3, TRACK, [0, 1e4], fc=[NAN], transition=rs.GradientTransition(horizon=2.0))),
+        "fc",
+    )
+    refuse(
+        _ep,
+        "fc=[] (empty)",
+        (lambda f=_f: f(MK3, TRACK, [0, 1e4], fc=[], transition=rs.GradientTransition(horizon=2.0))),
+        "fc",
+    )
+    refuse(
+        _ep,
+        "zeta=0",
+        (lambda f=_f: f(MK3, TRACK, [0, 1e4], fc=[0.1], zeta=0.0, transition=rs.GradientTransition(horizon=2.0))),
+        "zeta",
+        0.0,
+    )
+    refuse(
+        _ep,
+        "zeta=NaN",
+        (lambda f=_f: f(MK3, TRACK, [0, 1e4], fc=[0.1], zeta=NAN, transition=rs.GradientTransition(horizon=2.0))),
+        "zeta",
+    )
     refuse(
         _ep,
         "actuator_hz=0",
-        (lambda f=_f: f(MK3, TRACK, [0, 1e4], fc=[0.1], actuator_hz=0.0, horizon=2.0)),
+        (
+            lambda f=_f: f(
+                MK3, TRACK, [0, 1e4], fc=[0.1], actuator_hz=0.0, transition=rs.GradientTransition(horizon=2.0)
+            )
+        ),
         "actuator_hz",
         0.0,
     )
-    refuse(_ep, "horizon=0", (lambda f=_f: f(MK3, TRACK, [0, 1e4], fc=[0.1], horizon=0.0)), "horizon", 0.0)
-    refuse(_ep, "horizon=NaN", (lambda f=_f: f(MK3, TRACK, [0, 1e4], fc=[0.1], horizon=NAN)), "horizon")
     refuse(
-        _ep, "gradient=0", (lambda f=_f: f(MK3, TRACK, [0, 1e4], fc=[0.1], gradient=0.0, horizon=2.0)), "gradient", 0.0
+        _ep,
+        "horizon=0",
+        (lambda f=_f: f(MK3, TRACK, [0, 1e4], fc=[0.1], transition=rs.GradientTransition(horizon=0.0))),
+        "horizon",
+        0.0,
     )
-    refuse(_ep, "params=CoachParams", (lambda f=_f: f(COACH, TRACK, [0, 1e4], fc=[0.1], horizon=2.0)), "params")
-    refuse(_ep, "track=None", (lambda f=_f: f(MK3, None, [0, 1e4], fc=[0.1], horizon=2.0)), "track")
-    accept(_ep, "single point c_sky=[0]", (lambda f=_f: f(MK3, TRACK, [0.0], fc=[0.1], horizon=2.0)))
-    accept(_ep, "scalar c_sky=3e4", (lambda f=_f: f(MK3, TRACK, 3e4, fc=0.1, horizon=2.0)))
-    accept(_ep, "ideal law fc=None", (lambda f=_f: f(MK3, TRACK, [0, 3e4], horizon=2.0)), nan_ok=("fc",))
+    refuse(
+        _ep,
+        "horizon=NaN",
+        (lambda f=_f: f(MK3, TRACK, [0, 1e4], fc=[0.1], transition=rs.GradientTransition(horizon=NAN))),
+        "horizon",
+    )
+    refuse(
+        _ep,
+        "gradient=0",
+        (lambda f=_f: f(MK3, TRACK, [0, 1e4], fc=[0.1], transition=rs.GradientTransition(gradient=0.0, horizon=2.0))),
+        "gradient",
+        0.0,
+    )
+    refuse(
+        _ep,
+        "params=CoachParams",
+        (lambda f=_f: f(COACH, TRACK, [0, 1e4], fc=[0.1], transition=rs.GradientTransition(horizon=2.0))),
+        "params",
+    )
+    refuse(
+        _ep,
+        "track=None",
+        (lambda f=_f: f(MK3, None, [0, 1e4], fc=[0.1], transition=rs.GradientTransition(horizon=2.0))),
+        "track",
+    )
+    accept(
+        _ep,
+        "single point c_sky=[0]",
+        (lambda f=_f: f(MK3, TRACK, [0.0], fc=[0.1], transition=rs.GradientTransition(horizon=2.0))),
+    )
+    accept(
+        _ep,
+        "scalar c_sky=3e4",
+        (lambda f=_f: f(MK3, TRACK, 3e4, fc=0.1, transition=rs.GradientTransition(horizon=2.0))),
+    )
+    accept(
+        _ep,
+        "ideal law fc=None",
+        (lambda f=_f: f(MK3, TRACK, [0, 3e4], transition=rs.GradientTransition(horizon=2.0))),
+        nan_ok=("fc",),
+    )
 refuse(
     "sweep_points",
     "weighting='xx'",
-    lambda: SWP(MK3, TRACK, [0, 1e4], fc=[0.1], weighting="xx", horizon=2.0),
+    lambda: SWP(MK3, TRACK, [0, 1e4], fc=[0.1], weighting="xx", transition=rs.GradientTransition(horizon=2.0)),
     "weighting",
     "xx",
 )
 
 # sweeps with an unstable row: NaN values by design, so feed the tradeoff functions
-RES = SW(MK3, TRACK, [0.0, 2e4, 4e4, 6e4], fc=[0.05, 0.1], horizon=2.0)
-RES_U = SW(MK3, TRACK, [0.0, 4e4, 2e6], fc=[0.1], horizon=2.0)  # 2e6 > stability limit 803e3
-RES_NOZERO = SW(MK3, TRACK, [2e4, 4e4], fc=[0.1], horizon=2.0)
+RES = SW(MK3, TRACK, [0.0, 2e4, 4e4, 6e4], fc=[0.05, 0.1], transition=rs.GradientTransition(horizon=2.0))
+RES_U = SW(
+    MK3, TRACK, [0.0, 4e4, 2e6], fc=[0.1], transition=rs.GradientTransition(horizon=2.0)
+)  # 2e6 > stability limit 803e3
+RES_NOZERO = SW(MK3, TRACK, [2e4, 4e4], fc=[0.1], transition=rs.GradientTransition(horizon=2.0))
 DP = rs.design_point
 accept("design_point", "index 0", lambda: DP(RES, 0))
 accept("design_point", "last index", lambda: DP(RES, len(RES.acc) - 1))
@@ -730,7 +886,10 @@ JC = rs.join_cutoffs
 accept(
     "join_cutoffs",
     "ideal + practical",
-    lambda: JC(SW(MK3, TRACK, [0.0, 2e4], horizon=2.0), SW(MK3, TRACK, [0.0, 2e4], fc=[0.1], horizon=2.0)),
+    lambda: JC(
+        SW(MK3, TRACK, [0.0, 2e4], transition=rs.GradientTransition(horizon=2.0)),
+        SW(MK3, TRACK, [0.0, 2e4], fc=[0.1], transition=rs.GradientTransition(horizon=2.0)),
+    ),
     nan_ok=("fc",),
 )
 refuse("join_cutoffs", "different c_sky", lambda: JC(RES, RES_NOZERO), "c_sky")
@@ -738,7 +897,8 @@ refuse(
     "join_cutoffs",
     "different zeta",
     lambda: JC(
-        SW(MK3, TRACK, [0.0, 2e4], fc=[0.1], horizon=2.0), SW(MK3, TRACK, [0.0, 2e4], fc=[0.1], zeta=0.5, horizon=2.0)
+        SW(MK3, TRACK, [0.0, 2e4], fc=[0.1], transition=rs.GradientTransition(horizon=2.0)),
+        SW(MK3, TRACK, [0.0, 2e4], fc=[0.1], zeta=0.5, transition=rs.GradientTransition(horizon=2.0)),
     ),
     "zeta",
 )
@@ -1517,17 +1677,27 @@ refuse(
     "duration",
     1e7,
 )
-refuse("gradient_peak", "horizon=1e6 s [2 GB cap]", _capped(lambda: GP(MK3, SKY, TRACK, horizon=1e6)), "horizon")
+refuse(
+    "gradient_peak",
+    "horizon=1e6 s [2 GB cap]",
+    _capped(lambda: GP(MK3, SKY, TRACK, transition=rs.GradientTransition(horizon=1e6))),
+    "horizon",
+)
 refuse(
     "sweep",
     "c_sky of 1e6 gains (about 90 us per gain: ~90 s; no size cap) [1 GB cap]",
-    _in_child(mem=1024**3, fn=lambda: SW(MK3, TRACK, np.linspace(0, 1e5, 10**6), fc=[0.1], horizon=2.0).acc.size),
+    _in_child(
+        mem=1024**3,
+        fn=lambda: SW(
+            MK3, TRACK, np.linspace(0, 1e5, 10**6), fc=[0.1], transition=rs.GradientTransition(horizon=2.0)
+        ).acc.size,
+    ),
     "c_sky",
 )
 accept(
     "gradient_entry",
     "horizon=3600 s (documented maximum) at 150 m/s",
-    lambda: GE(COACH, MSKY, rs.RandomTrack(2.5e-7, 150.0), horizon=3600.0).t.size,
+    lambda: GE(COACH, MSKY, rs.RandomTrack(2.5e-7, 150.0), transition=rs.GradientTransition(horizon=3600.0)).t.size,
 )
 accept("stability_limit", "rtol=1e-12 (documented minimum)", lambda: SL(MK3, lambda c: rs.Skyhook(c), rtol=1e-12))
 
@@ -1693,7 +1863,11 @@ for _label, _v in (("0", 0.0), ("-1", -1.0), ("NaN", NAN), ("inf", INF), ("None"
 accept("least_deflection", "force_rms=1e-3 N (about the passive deflection)", lambda: LD(MK3, TRACK, 1e-3))
 
 GB = rs.gradient_bound
-accept("gradient_bound", "defl 8.288e-3, peak 0.02, horizon 10", lambda: GB(MK3, TRACK, 8.288e-3, 0.02, horizon=10.0))
+accept(
+    "gradient_bound",
+    "defl 8.288e-3, peak 0.02, horizon 10",
+    lambda: GB(MK3, TRACK, 8.288e-3, 0.02, transition=rs.GradientTransition(horizon=10.0)),
+)
 for _label, _v in (
     ("0", 0.0),
     ("-0.02", -0.02),
@@ -1702,13 +1876,39 @@ for _label, _v in (
     ("1.0 (slack)", 1.0),
     ("'0.02'", "0.02"),
 ):
-    refuse("gradient_bound", f"peak={_label}", (lambda v=_v: GB(MK3, TRACK, 8.288e-3, v, horizon=10.0)), "peak", _v)
-accept("gradient_bound", "defl_rms=8.288 (slack; the peak binds)", lambda: GB(MK3, TRACK, 8.288, 0.02, horizon=10.0))
+    refuse(
+        "gradient_bound",
+        f"peak={_label}",
+        (lambda v=_v: GB(MK3, TRACK, 8.288e-3, v, transition=rs.GradientTransition(horizon=10.0))),
+        "peak",
+        _v,
+    )
+accept(
+    "gradient_bound",
+    "defl_rms=8.288 (slack; the peak binds)",
+    lambda: GB(MK3, TRACK, 8.288, 0.02, transition=rs.GradientTransition(horizon=10.0)),
+)
 for _label, _v in (("0", 0.0), ("NaN", NAN), ("-1", -1.0)):
-    refuse("gradient_bound", f"defl_rms={_label}", (lambda v=_v: GB(MK3, TRACK, v, 0.02, horizon=10.0)), "defl_rms", _v)
-refuse("gradient_bound", "horizon=0", lambda: GB(MK3, TRACK, 8.288e-3, 0.02, horizon=0.0), "horizon", 0.0)
+    refuse(
+        "gradient_bound",
+        f"defl_rms={_label}",
+        (lambda v=_v: GB(MK3, TRACK, v, 0.02, transition=rs.GradientTransition(horizon=10.0))),
+        "defl_rms",
+        _v,
+    )
 refuse(
-    "gradient_bound", "gradient=0", lambda: GB(MK3, TRACK, 8.288e-3, 0.02, gradient=0.0, horizon=10.0), "gradient", 0.0
+    "gradient_bound",
+    "horizon=0",
+    lambda: GB(MK3, TRACK, 8.288e-3, 0.02, transition=rs.GradientTransition(horizon=0.0)),
+    "horizon",
+    0.0,
+)
+refuse(
+    "gradient_bound",
+    "gradient=0",
+    lambda: GB(MK3, TRACK, 8.288e-3, 0.02, transition=rs.GradientTransition(gradient=0.0, horizon=10.0)),
+    "gradient",
+    0.0,
 )
 
 GS = rs.gradient_settled
@@ -1716,7 +1916,14 @@ accept("gradient_settled", "passive", lambda: GS(MK3, None))
 accept("gradient_settled", "ideal skyhook", lambda: GS(MK3, rs.Skyhook(3e4, fc=None)))
 accept("gradient_settled", "practical skyhook (0 by design)", lambda: GS(MK3, SKY))
 for _label, _v in (("0", 0.0), ("NaN", NAN), ("0.5", 0.5), ("'0.01'", "0.01"), ("inf", INF)):
-    refuse("gradient_settled", f"gradient={_label}", (lambda v=_v: GS(MK3, SKY, TRACK, v)), "gradient", _v)
+    refuse(
+        "gradient_settled",
+        f"gradient={_label}",
+        (lambda v=_v: GS(MK3, SKY, TRACK, rs.GradientTransition(gradient=v))),
+        "gradient",
+        _v,
+    )
+refuse("gradient_settled", "transition=0.01", lambda: GS(MK3, SKY, TRACK, 0.01), "transition", 0.01)
 refuse("gradient_settled", "controller='skyhook'", lambda: GS(MK3, "skyhook"), "controller", "skyhook")
 refuse("gradient_settled", "params=CoachParams", lambda: GS(COACH, None), "params")
 refuse("gradient_settled", "unstable controller", lambda: GS(MK3, rs.Skyhook(1e8)), ("controller", "c_sky"))

@@ -7,9 +7,9 @@ import math
 import numpy as np
 import pytest
 
-from railsusp_nb import (MK3, RandomTrack, Skyhook, close_loop, frequency_response, gradient_peak, gradient_velocity,
-                         quarter_car, ride_quality, simulate, stationary_rms, sweep, sweep_points, time_grid,
-                         track_relative)
+from railsusp_nb import (MK3, GradientTransition, RandomTrack, Skyhook, close_loop, frequency_response, gradient_peak,
+                         gradient_velocity, quarter_car, ride_quality, simulate, stationary_rms, sweep, sweep_points,
+                         time_grid, track_relative)
 from railsusp_nb.core.design import ride, tradeoff
 
 TRACK = RandomTrack(2.5e-7, 31.0)
@@ -122,7 +122,7 @@ def test_gradient_peak_of_the_passive_vehicle_and_bad_input():
     assert gradient_peak(MK3, None) == pytest.approx(sweep(MK3, TRACK, c_sky=[0.0], fc=[0.1]).gradient_peak[0],
                                                      rel=1e-9)
     with pytest.raises(ValueError, match="horizon"):
-        gradient_peak(MK3, None, horizon=0.0)
+        gradient_peak(MK3, None, transition=GradientTransition(horizon=0.0))
 
 
 def test_sweep_points_is_sweep_point_by_point_and_takes_an_actuator_and_a_weighting():

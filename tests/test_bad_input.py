@@ -112,10 +112,10 @@ def test_a_gradient_run_must_last_until_the_ramp_is_over():
     fast = rs.RandomTrack(2.5e-7, 150.0)
     with pytest.raises(ValueError, match=r"horizon = 5.0 s ends before the vehicle has finished the gradient "
                                          r"transition at 7.5 s .*valid range: 7.5 to 3600 s"):
-        rs.gradient_peak(rs.MK3, None, fast, horizon=5.0)
+        rs.gradient_peak(rs.MK3, None, fast, transition=rs.GradientTransition(horizon=5.0))
     with pytest.raises(ValueError, match="horizon = 5.0 s ends before the vehicle"):
-        rs.sweep(rs.MK3, fast, c_sky=[0.0], fc=[0.1], horizon=5.0)
-    assert rs.gradient_peak(rs.MK3, None, fast, horizon=10.0) > 0.0
+        rs.sweep(rs.MK3, fast, c_sky=[0.0], fc=[0.1], transition=rs.GradientTransition(horizon=5.0))
+    assert rs.gradient_peak(rs.MK3, None, fast, transition=rs.GradientTransition(horizon=10.0)) > 0.0
 
 
 def test_a_slow_coach_needs_a_horizon_that_reaches_its_rear_wheelset():
@@ -127,7 +127,7 @@ def test_a_slow_coach_needs_a_horizon_that_reaches_its_rear_wheelset():
         rs.gradient_entry(rs.MK3_COACH, None, slow)
     with pytest.raises(ValueError, match="horizon = 30.0 s ends before"):
         rs.gradient_peak(rs.MK3_COACH, None, slow)
-    run = rs.gradient_entry(rs.MK3_COACH, None, slow, horizon=60.0)
+    run = rs.gradient_entry(rs.MK3_COACH, None, slow, transition=rs.GradientTransition(horizon=60.0))
     assert run.t[-1] == pytest.approx(60.0, rel=1e-12) and np.abs(run["defl_rear"]).max() > 0.0
 
 

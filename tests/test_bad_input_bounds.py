@@ -304,11 +304,12 @@ def test_noise_sweep_refuses_an_implausible_budget():
     (dict(accel_limit=0.0, horizon=10.0), "accel_limit = 0.0", "valid range: finite and > 0 m/s^2"),
 ])
 def test_gradient_bound_checks_its_transition_up_front(kwargs, text, valid):
-    _refused(lambda: rs.gradient_bound(rs.MK3, TRACK, 8.288e-3, 0.02, **kwargs), ValueError, text, valid)
+    _refused(lambda: rs.gradient_bound(rs.MK3, TRACK, 8.288e-3, 0.02, transition=rs.GradientTransition(**kwargs)),
+             ValueError, text, valid)
 
 
 def test_gradient_bound_takes_a_slack_deflection_budget():
-    b = rs.gradient_bound(rs.MK3, TRACK, 8.288, 0.02, horizon=10.0)
+    b = rs.gradient_bound(rs.MK3, TRACK, 8.288, 0.02, transition=rs.GradientTransition(horizon=10.0))
     assert b.active == ("defl_int",) and b.defl < 8.288
 
 

@@ -40,7 +40,8 @@ def test_the_readout_is_the_ride_quality_of_the_sliders(panel):
                                         expected.acc_rear_pct_g], abs=5e-4)
     assert active[3:5] == pytest.approx([expected.defl_front_mm, expected.defl_rear_mm], abs=5e-3)
     assert active[5:7] == pytest.approx([expected.force_front_kN, expected.force_rear_kN], abs=5e-4)
-    entry = rs.gradient_entry(rs.MK3_COACH, rs.ModalSkyhook(30e3, 5e6, fc=0.1, zeta=0.7), TRACK, horizon=10.0)
+    entry = rs.gradient_entry(rs.MK3_COACH, rs.ModalSkyhook(30e3, 5e6, fc=0.1, zeta=0.7), TRACK,
+                              rs.GradientTransition(horizon=10.0))
     assert active[7] == pytest.approx(1e3 * np.abs(entry["defl_front"]).max(), abs=5e-3)
     assert not np.array_equal(before_line, panel.lines_psd["rear"].get_ydata())   # lines moved in place
     assert panel.png() != before_png                                               # and the image re-rendered

@@ -15,7 +15,8 @@ def test_05_1_the_ideal_law_s_offset_on_a_steeper_climb():
     check_verdicts("05.1", wrong=87.75)      # the right size with the wrong sign
     offset = EXERCISES["05.1"].expected()
     # independent: the settled value of the sweep's own simulation of the climb
-    swept = rs.sweep(rs.MK3, TRACK, c_sky=[50e3], fc=None, gradient=0.02).gradient_settled_mm[0]
+    two_percent = rs.GradientTransition(gradient=0.02)
+    swept = rs.sweep(rs.MK3, TRACK, c_sky=[50e3], fc=None, transition=two_percent).gradient_settled_mm[0]
     assert offset == pytest.approx(swept, rel=1e-9)
 
 

@@ -256,7 +256,7 @@ def test_headline_ratios_are_the_bound_s():
     (lambda: rs.bound_front(rs.MK3, TRACK, [0.01, 0.0]), ValueError, "defl_rms holds 0.0"),
     (lambda: rs.least_deflection(rs.MK3, TRACK, -5.0), ValueError, "force_rms = -5.0"),
     (lambda: rs.gradient_bound(rs.MK3, TRACK, 0.01, peak=0.0), ValueError, "peak = 0.0"),
-    (lambda: rs.gradient_settled(rs.MK3, None, TRACK, gradient=0.0), ValueError, "gradient = 0.0"),
+    (lambda: rs.gradient_settled(rs.MK3, None, TRACK, 0.01), TypeError, "transition = 0.01"),
     (lambda: rs.headline(rs.MK3, TRACK, skyhook=30e3), TypeError, "skyhook = 30000.0"),
 ])
 def test_bad_arguments_are_named(call, error, text):

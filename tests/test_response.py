@@ -112,8 +112,6 @@ def test_simulate_is_linear_in_the_input():
 def _extended_precision(system, t, zd_t):
     """``C x[k] + H ζ[k]`` by the zero-order-hold recursion x[k+1] = Φ x[k] + Γ ζ[k] in long double (80-bit on x86: 3 more
     digits than the simulation), with the same Φ and Γ: the reference for the rounding of the filter paths."""
-    from railsusp_nb.core.systems import discretise
-
     phi, gamma = (m.astype(np.longdouble) for m in discretise(system, float(t[1] - t[0])))
     x = np.zeros(phi.shape[0], dtype=np.longdouble)
     C, H = system.C.astype(np.longdouble), system.H[:, 0].astype(np.longdouble)

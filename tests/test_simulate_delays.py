@@ -93,14 +93,14 @@ def test_simulate_on_a_coach_needs_the_speed_and_whole_sample_delays():
 
 def test_the_gradient_entry_pitches_the_body_nose_up_first_and_with_no_delay_is_the_quarter_cars():
     p = rs.MK3_COACH
-    entry = rs.gradient_entry(p, rs.Skyhook(30e3), TRACK, horizon=20.0)
+    entry = rs.gradient_entry(p, rs.Skyhook(30e3), TRACK, transition=rs.GradientTransition(horizon=20.0))
     pitch = entry["th_c"]
     first = np.flatnonzero(np.abs(pitch) > 1e-3 * np.abs(pitch).max())[0]
     assert pitch[first] > 0.0                    # the front bogie climbs first: nose up
     # on the climb the body lies along the 1 % slope (1e-3 relative: 20 s after the entry the transient has decayed
     # to ~1e-5 of it), having overshot it on the way
     assert pitch[-1] == pytest.approx(0.01, rel=1e-3) and np.abs(pitch).max() > 0.0101
-    assert rs.gradient_peak(p, rs.Skyhook(30e3), TRACK, horizon=20.0) == max(
+    assert rs.gradient_peak(p, rs.Skyhook(30e3), TRACK, transition=rs.GradientTransition(horizon=20.0)) == max(
         np.abs(entry["defl_front"]).max(), np.abs(entry["defl_rear"]).max())
     # all wheelsets at one x: the ends follow the quarter car's gradient response exactly (1e-9 of the peak; both
     # are exact zero-order holds of the same grid)

@@ -1,8 +1,9 @@
 import numpy as np
 import pytest
 
-from railsusp_nb import (MK3, NotStableError, RandomTrack, Skyhook, close_loop, gradient_peak, gradient_velocity,
-                         quarter_car, ride_quality, simulate, sweep, sweep_points, time_grid, track_relative)
+from railsusp_nb import (MK3, GradientTransition, NotStableError, RandomTrack, Skyhook, close_loop, gradient_peak,
+                         gradient_velocity, quarter_car, ride_quality, simulate, sweep, sweep_points, time_grid,
+                         track_relative)
 
 TRACK = RandomTrack(2.5e-7, 31.0)
 
@@ -65,14 +66,11 @@ def test_unstable_design_points_are_marked_not_raised():
                                           ({"c_sky": [1e9]}, "c_sky"), ({"c_sky": [1e4], "fc": [200.0]}, "fc"),
                                           ({"c_sky": [1e4], "fc": []}, "fc"), ({"c_sky": [1e4], "zeta": 0.0}, "zeta"),
                                           ({"c_sky": [1e4], "actuator_hz": 0.0}, "actuator_hz"),
-                                          ({"c_sky": [1e4], "gradient": 0.0}, "gradient"),
-                                          ({"c_sky": [1e4], "gradient": 0.5}, "gradient"),
-                                          ({"c_sky": [1e4], "accel_limit": -1.0}, "accel_limit"),
-                                          ({"c_sky": [1e4], "horizon": 0}, "horizon"),
-                                          ({"c_sky": [1e4], "horizon": 1e4}, "horizon")])
+                                          ({"c_sky": [1e4], "transition": GradientTransition(horizon=1.0)},
+                                           "horizon")])
 @pytest.mark.parametrize("function", [sweep, sweep_points])
 def test_sweep_refuses_bad_arguments_naming_them(function, kwargs, name):
-    """sweep(horizon=0) names horizon; sweep_points(fc=[]) names fc."""
+    """sweep(fc=[]) names fc; a transition whose horizon ends on the ramp names horizon."""
     with pytest.raises(ValueError, match=rf"\b{name} "):
         function(MK3, TRACK, **kwargs)
 
@@ -102,10 +100,13 @@ def test_sweep_refuses_what_is_not_a_vehicle_or_a_track(function):
         function(MK3, 31.0, [1e4])
 
 
-@pytest.mark.parametrize("kwargs, name", [({"horizon": 0}, "horizon"), ({"accel_limit": -1.0}, "accel_limit")])
-def test_sweep_points_checks_every_argument_even_if_no_point_is_stable(kwargs, name):
-    with pytest.raises(ValueError, match=name):
-        sweep_points(MK3, TRACK, [300e3], [1.0], **kwargs)
+@pytest.mark.parametrize("transition, error, name", [
+    ("30 s", TypeError, "transition"),
+    (GradientTransition(gradient=0.1, accel_limit=0.1, horizon=20.0), ValueError, "horizon"),   # a 31 s ramp
+])
+def test_sweep_points_checks_every_argument_even_if_no_point_is_stable(transition, error, name):
+    with pytest.raises(error, match=name):
+        sweep_points(MK3, TRACK, [300e3], [1.0], transition=transition)
 
 
 def test_sweep_grid_refuses_an_unknown_column():
@@ -118,20 +119,20 @@ def test_gradient_peak_takes_the_speed_from_the_track_and_a_downhill_gradient():
     slow = RandomTrack(2.5e-7, 15.5)
     # half the speed and half the acceleration limit halve the track velocity min(a t, gradient × speed) at every
     # instant; the model is linear, so the peak halves too
-    assert gradient_peak(MK3, Skyhook(30e3), slow, accel_limit=0.1) == pytest.approx(
-        0.5 * gradient_peak(MK3, Skyhook(30e3), TRACK, accel_limit=0.2), rel=1e-9)
-    assert gradient_peak(MK3, Skyhook(30e3), TRACK, gradient=-0.01) == pytest.approx(
-        gradient_peak(MK3, Skyhook(30e3), TRACK, gradient=0.01), rel=1e-12)
-    result = sweep(MK3, slow, c_sky=[30e3], fc=[0.1], accel_limit=0.1)
-    assert result.gradient_peak[0] == pytest.approx(gradient_peak(MK3, Skyhook(30e3), slow, accel_limit=0.1),
+    gentle = GradientTransition(accel_limit=0.1)
+    assert gradient_peak(MK3, Skyhook(30e3), slow, gentle) == pytest.approx(
+        0.5 * gradient_peak(MK3, Skyhook(30e3), TRACK, GradientTransition(accel_limit=0.2)), rel=1e-9)
+    assert gradient_peak(MK3, Skyhook(30e3), TRACK, GradientTransition(gradient=-0.01)) == pytest.approx(
+        gradient_peak(MK3, Skyhook(30e3), TRACK, GradientTransition(gradient=0.01)), rel=1e-12)
+    result = sweep(MK3, slow, c_sky=[30e3], fc=[0.1], transition=gentle)
+    assert result.gradient_peak[0] == pytest.approx(gradient_peak(MK3, Skyhook(30e3), slow, gentle),
                                                     rel=1e-9)
 
 
 @pytest.mark.parametrize("kwargs, error, name", [
     ({"track": 31.0}, TypeError, "track"), ({"params": "MK3"}, TypeError, "params"),
-    ({"controller": 30e3}, TypeError, "controller"), ({"gradient": 0.0}, ValueError, "gradient"),
-    ({"accel_limit": 0.0}, ValueError, "accel_limit"), ({"horizon": np.nan}, ValueError, "horizon"),
-    ({"horizon": 0.5}, ValueError, "horizon"),
+    ({"controller": 30e3}, TypeError, "controller"), ({"transition": 30.0}, TypeError, "transition"),
+    ({"transition": GradientTransition(horizon=1.5)}, ValueError, "horizon"),     # ends on the 1.55 s ramp
 ])
 def test_gradient_peak_refuses_bad_arguments(kwargs, error, name):
     args = {"params": MK3, "controller": Skyhook(30e3), "track": TRACK, **kwargs}

@@ -3,7 +3,7 @@ import math
 import numpy as np
 import pytest
 
-from railsusp_nb import RandomTrack, gradient_velocity, step_velocity, time_grid
+from railsusp_nb import GradientTransition, RandomTrack, gradient_velocity, step_velocity, time_grid
 
 
 def test_time_grid():
@@ -70,6 +70,43 @@ def test_step_refuses_bad_parameters(kwargs, name):
 def test_gradient_refuses_bad_parameters(kwargs, name):
     with pytest.raises(ValueError, match=name):
         gradient_velocity(time_grid(1.0, 1e-3), **kwargs)
+
+
+@pytest.mark.parametrize("kwargs, error, name", [
+    ({"gradient": 0.2}, ValueError, "gradient"), ({"gradient": 0.0}, ValueError, "gradient"),
+    ({"accel_limit": 0.0}, ValueError, "accel_limit"), ({"accel_limit": 11.0}, ValueError, "accel_limit"),
+    ({"horizon": 0.5}, ValueError, "horizon"), ({"horizon": 3601.0}, ValueError, "horizon"),
+    ({"horizon": math.nan}, ValueError, "horizon"), ({"gradient": "1 %"}, TypeError, "gradient"),
+])
+def test_a_gradient_transition_refuses_what_gradient_velocity_refuses_and_a_bad_horizon(kwargs, error, name):
+    with pytest.raises(error, match=name):
+        GradientTransition(**kwargs)
+
+
+def test_a_gradient_transition_is_the_paper_s_and_holds_its_signal():
+    run = GradientTransition()
+    assert (run.gradient, run.accel_limit, run.horizon) == (0.01, 0.2, 30.0)
+    t = time_grid(10.0, 1e-3)
+    np.testing.assert_array_equal(run.velocity(t, 31.0, start=1.0),
+                                  gradient_velocity(t, gradient=0.01, speed=31.0, accel_limit=0.2, start=1.0))
+    # |gradient| V / a by hand: 0.01 * 31 / 0.2 = 1.55 s, for either sign
+    assert GradientTransition(gradient=-0.01).ramp(31.0) == pytest.approx(1.55, rel=1e-15)
+    assert GradientTransition(gradient=-0.01).climb(31.0) == pytest.approx(-0.31, rel=1e-15)
+
+
+def test_a_gradient_transition_s_horizon_must_outlast_the_ramp_at_the_last_wheelset():
+    run = GradientTransition(horizon=2.0)
+    assert run.checked_horizon(31.0) == 2.0                       # the 1.55 s ramp ends inside
+    with pytest.raises(ValueError, match=r"horizon = 2.0 s ends before the rear wheelset .* 2.55 s"):
+        run.checked_horizon(31.0, delay=1.0)
+
+
+@pytest.mark.parametrize("max_dt, step", [(1.0, 0.01), (7e-3, 30.0 / 4286), (0.01, 0.01)])
+def test_a_gradient_transition_s_grid_divides_its_horizon_with_the_largest_allowed_step(max_dt, step):
+    t = GradientTransition().grid(max_dt)
+    # the step is the largest of at most min(10 ms, max_dt) that divides 30 s: 30/ceil(30/min(...))
+    assert t[0] == 0.0 and t[-1] == pytest.approx(30.0, rel=1e-12)
+    assert np.diff(t).max() == pytest.approx(step, rel=1e-9) and np.diff(t).max() <= min(0.01, max_dt) * (1 + 1e-12)
 
 
 @pytest.mark.parametrize("call, name", [

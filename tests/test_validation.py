@@ -65,7 +65,7 @@ def test_issue_response_of_an_unknown_output_names_the_valid_ones():
 
 def test_issue_sweep_horizon_names_horizon():
     with pytest.raises(ValueError, match=r"^horizon = 0 is out of range; valid range: 1 to 3600 s"):
-        rs.sweep(rs.MK3, TRACK, [30e3], [0.1], horizon=0)
+        rs.sweep(rs.MK3, TRACK, [30e3], [0.1], transition=rs.GradientTransition(horizon=0))
 
 
 def test_issue_sweep_points_of_no_cut_off_names_fc():
@@ -130,6 +130,13 @@ CASES = {
         (lambda: _linear_model(tracks={"zd": "x"}), ValueError, "tracks"),
         (lambda: _linear_model(A=None), TypeError, "A"),
         (lambda: _linear_model(tracks=5), TypeError, "tracks"),
+    ],
+    "GradientTransition": [
+        (lambda: rs.GradientTransition(gradient=0.5), ValueError, "gradient"),
+        (lambda: rs.GradientTransition(accel_limit=-0.2), ValueError, "accel_limit"),
+        (lambda: rs.GradientTransition(horizon=None), TypeError, "horizon"),
+        (lambda: rs.GradientTransition().checked_horizon(31.0, delay=40.0), ValueError, "horizon"),
+        (lambda: rs.GradientTransition().velocity(T, speed=0.0), ValueError, "speed"),
     ],
     "RandomTrack": [
         (lambda: rs.RandomTrack(A_r=0.0), ValueError, "A_r"),
@@ -203,8 +210,8 @@ CASES = {
         (lambda: rs.gradient_peak("MK3"), TypeError, "params"),
         (lambda: rs.gradient_peak(rs.MK3, 3e4), TypeError, "controller"),
         (lambda: rs.gradient_peak(rs.MK3, None, 31.0), TypeError, "track"),
-        (lambda: rs.gradient_peak(rs.MK3, None, TRACK, gradient=0.0), ValueError, "gradient"),
-        (lambda: rs.gradient_peak(rs.MK3, None, TRACK, horizon=0.0), ValueError, "horizon"),
+        (lambda: rs.gradient_peak(rs.MK3, None, TRACK, "1 %"), TypeError, "transition"),
+        (lambda: rs.gradient_peak(rs.MK3, None, TRACK, rs.GradientTransition(horizon=1.0)), ValueError, "horizon"),
     ],
     "gradient_velocity": [
         (lambda: rs.gradient_velocity(T, gradient=0.5), ValueError, "gradient"),
@@ -302,7 +309,7 @@ CASES = {
     "sweep": [
         (lambda: rs.sweep(rs.MK3, TRACK, []), ValueError, "c_sky"),
         (lambda: rs.sweep(rs.MK3, TRACK, [1e4], [-0.1]), ValueError, "fc"),
-        (lambda: rs.sweep(rs.MK3, TRACK, [1e4], horizon=0), ValueError, "horizon"),
+        (lambda: rs.sweep(rs.MK3, TRACK, [1e4], transition=rs.GradientTransition(horizon=0)), ValueError, "horizon"),
         (lambda: rs.sweep(rs.MK3, "track", [1e4]), TypeError, "track"),
         (lambda: rs.sweep(rs.MK3, TRACK, None), TypeError, "c_sky"),
         (lambda: rs.sweep(rs.MK3, TRACK, [True]), TypeError, "c_sky"),
@@ -424,8 +431,9 @@ CASES = {
     "gradient_entry": [
         (lambda: rs.gradient_entry(rs.MK3), TypeError, "params"),
         (lambda: rs.gradient_entry(rs.MK3_COACH, None, 31.0), TypeError, "track"),
-        (lambda: rs.gradient_entry(rs.MK3_COACH, None, TRACK, horizon=0.1), ValueError, "horizon"),
-        (lambda: rs.gradient_entry(rs.MK3_COACH, None, TRACK, gradient=0.5), ValueError, "gradient"),
+        (lambda: rs.gradient_entry(rs.MK3_COACH, None, TRACK, rs.GradientTransition(horizon=2.0)), ValueError,
+         "rear wheelset"),
+        (lambda: rs.gradient_entry(rs.MK3_COACH, None, TRACK, 20.0), TypeError, "transition"),
     ],
     "pade_lesson": [
         (lambda: rs.pade_lesson(PLANT, TRACK), ValueError, "wheelset"),
@@ -453,7 +461,7 @@ CASES = {
     "least_deflection": [(lambda: rs.least_deflection(rs.MK3, TRACK, 0.0), ValueError, "force_rms")],
     "gradient_bound": [(lambda: rs.gradient_bound(rs.MK3, TRACK, 0.01, peak=-1.0), ValueError, "peak")],
     "gradient_settled": [(lambda: rs.gradient_settled(rs.MK3, None, "track"), TypeError, "track"),
-                         (lambda: rs.gradient_settled(rs.MK3, None, TRACK, gradient=0.5), ValueError, "gradient")],
+                         (lambda: rs.gradient_settled(rs.MK3, None, TRACK, 0.5), TypeError, "transition")],
     "headline": [(lambda: rs.headline(rs.MK3, TRACK, skyhook=None), TypeError, "skyhook")],
     "skyhook_front": [(lambda: rs.skyhook_front(rs.MK3, TRACK, [1e4], weighting="Wx"), ValueError, "weighting")],
     "skyhook_fronts": [(lambda: rs.skyhook_fronts("MK3", TRACK), TypeError, "params")],

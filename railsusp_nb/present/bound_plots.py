@@ -11,10 +11,10 @@ from matplotlib.figure import Figure
 
 from ..core.bound import BoundFront, NoiseSweep, RecoveryRow, SensorNoise, SkyhookFront
 from ..core.control import Controller, close_loop
-from ..core.design import RideQuality, gradient_grid
-from ..core.systems import simulate
+from ..core.design import RideQuality
+from ..core.systems import max_time_step, simulate
 from ..core.units import G_STANDARD
-from ..core.vehicle import RandomTrack, VehicleParams, gradient_velocity, quarter_car
+from ..core.vehicle import GradientTransition, RandomTrack, VehicleParams, checked_transition, quarter_car
 from .figure_marks import acc_label
 
 __all__ = ["plot_fronts", "plot_force", "plot_gradient_catch", "plot_noise_sweep", "plot_recovery"]
@@ -73,19 +73,19 @@ def plot_force(bound: BoundFront, skyhooks: Sequence[SkyhookFront]) -> Figure:
 
 
 def plot_gradient_catch(params: VehicleParams, designs: Sequence[tuple[str, Controller | None]],
-                        track: RandomTrack, horizon: float = 30.0) -> Figure:
-    """The secondary deflection on the gradient transition (1 %, at ``track.speed``, 0.2 m/s²) of each design
-    (``None``: passive), simulated on the grid :func:`railsusp_nb.gradient_peak` uses."""
+                        track: RandomTrack, transition: GradientTransition = GradientTransition()) -> Figure:
+    """The secondary deflection on the gradient ``transition`` at ``track.speed`` of each design (``None``:
+    passive), simulated on the grid :func:`railsusp_nb.gradient_peak` uses."""
+    checked_transition(transition).checked_horizon(track.speed)
     fig, ax = plt.subplots(figsize=(8.0, 4.2))
     plant = quarter_car(params)
     for label, controller in designs:
         system = plant if controller is None else close_loop(plant, controller)
-        t = gradient_grid(system, horizon)
-        zd_t = gradient_velocity(t, speed=track.speed, start=0.0)
-        ax.plot(t, 1e3 * simulate(system, t, zd_t)["defl"], label=label)
+        t = transition.grid(max_time_step(system))
+        ax.plot(t, 1e3 * simulate(system, t, transition.velocity(t, track.speed))["defl"], label=label)
     ax.set_xlabel("time from the start of the transition $t$ [s]")
     ax.set_ylabel(r"secondary deflection $z_v - z_b$ [mm]")
-    ax.set_title(f"The catch: entering a 1 % gradient at {track.speed:g} m/s")
+    ax.set_title(f"The catch: entering a {100 * transition.gradient:g} % gradient at {track.speed:g} m/s")
     _legend_outside(ax)
     return fig
 

@@ -15,7 +15,7 @@ from ..core import _checks
 from ..core.control import ModalSkyhook, close_loop
 from ..core.design import POSITIONS, CoachRideQuality, coach_ride_quality, gradient_entry
 from ..core.systems import NotStableError, track_response
-from ..core.vehicle import MK3_COACH, CoachParams, RandomTrack, side_view
+from ..core.vehicle import MK3_COACH, CoachParams, GradientTransition, RandomTrack, side_view
 from .panels import STYLE, Panel, control_layout, instability, readout_table, sig3
 from .widgets import FC_RANGE, cutoff_slider, gain_slider
 
@@ -75,6 +75,7 @@ class CoachPanel(Panel):
         fc = _checks.within("fc", fc, *FC_RANGE, "Hz")
         self.zeta = ModalSkyhook(0.0, 0.0, fc=fc, zeta=zeta).zeta          # checked as the controller checks it
         self.horizon = _checks.within("horizon", horizon, 5.0, 60.0, "s")
+        self.transition = GradientTransition(horizon=self.horizon)
         self._arguments = {"params": params, "track": track, "c_bounce": c_bounce, "c_pitch": c_pitch, "fc": fc,
                            "zeta": self.zeta, "horizon": self.horizon}
         self.params, self.track = params, track
@@ -135,7 +136,7 @@ class CoachPanel(Panel):
                 for position, output in POSITIONS.items()}
 
     def _entry(self, controller: ModalSkyhook | None, track: RandomTrack) -> tuple[np.ndarray, dict[str, np.ndarray]]:
-        run = gradient_entry(self.params, controller, track, horizon=self.horizon)
+        run = gradient_entry(self.params, controller, track, self.transition)
         return run.t, {end: 1e3 * run[f"defl_{end}"] for end in _ENDS}
 
     def _refresh_passive(self, track: RandomTrack) -> None:

@@ -12,14 +12,13 @@ point with :func:`railsusp_nb.ride_quality` for a weighted acceleration). SI uni
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from .. import _checks
 from ..control import Skyhook
-from ..design import ride_quality, sweep
+from ..design import ride_quality, stable_points, sweep
 from ..systems import NotStableError
 from ..threads import single_threaded
 from ..units import RmsDisplay
@@ -116,17 +115,14 @@ def skyhook_front(params: VehicleParams, track: RandomTrack, c_sky: object, fc: 
         return SkyhookFront(label=label, fc=fc, actuator_hz=actuator_hz, c_sky=s.c_sky, acc=s.acc, defl=s.defl,
                             force=s.force, stable=s.stable, weighting=None)
     gains = _checks.array("c_sky", c_sky, minimum=0.0, unit="N*s/m")
-    rows = []
-    for c in gains:
-        try:
-            rq = ride_quality(params, Skyhook(float(c), fc, zeta, actuator_hz), track, weighting)
-        except NotStableError:
-            rows.append((False, math.nan, math.nan, math.nan))
-            continue
-        rows.append((True, rq.acc, rq.defl, rq.force))
-    t = np.array(rows, dtype=float)
-    return SkyhookFront(label=label, fc=fc, actuator_hz=actuator_hz, c_sky=gains, acc=t[:, 1], defl=t[:, 2],
-                        force=t[:, 3], stable=t[:, 0].astype(bool), weighting=weighting)
+
+    def figures(c: float) -> tuple[float, float, float]:
+        rq = ride_quality(params, Skyhook(float(c), fc, zeta, actuator_hz), track, weighting)
+        return rq.acc, rq.defl, rq.force
+
+    stable, t = stable_points(gains, figures, 3)
+    return SkyhookFront(label=label, fc=fc, actuator_hz=actuator_hz, c_sky=gains, acc=t[:, 0], defl=t[:, 1],
+                        force=t[:, 2], stable=stable, weighting=weighting)
 
 
 @single_threaded

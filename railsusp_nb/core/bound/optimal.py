@@ -58,7 +58,7 @@ from ..random import track_relative
 from ..systems import LIFT_TOLERANCE, LinearModel, NotStableError, covariance, lifts_rigidly, series, stable_schur
 from ..threads import single_threaded
 from ..units import RmsDisplay
-from ..vehicle import RandomTrack, VehicleParams, quarter_car
+from ..vehicle import GradientTransition, RandomTrack, VehicleParams, checked_transition, quarter_car
 
 __all__ = ["STATE_SIGNALS", "StateFeedback", "Bound", "h2_bound", "least_deflection", "gradient_bound",
            "gradient_settled", "h2_problem", "Q_RANGE", "deflection_range", "check_deflection", "bound_arguments",
@@ -651,29 +651,29 @@ def _closed(params: VehicleParams, controller: Controller) -> LinearModel:
 
 @single_threaded
 def gradient_settled(params: VehicleParams, controller: Controller | None, track: RandomTrack = RandomTrack(),
-                     gradient: float = 0.01) -> float:
-    """The settled secondary deflection [m] on a constant climb of ``gradient`` at the speed of ``track``: the
-    track velocity is the constant γV, so the deflection settles at −c A⁻¹ g γV (track-relative coordinates of the
-    closed loop; 0 for a controller with integral action or a high-passed velocity estimate). Raises
+                     transition: GradientTransition = GradientTransition()) -> float:
+    """The settled secondary deflection [m] on the constant climb after the gradient ``transition`` at the speed of
+    ``track``: the track velocity is the constant γV, so the deflection settles at −c A⁻¹ g γV (track-relative
+    coordinates of the closed loop; 0 for a controller with integral action or a high-passed velocity estimate). Raises
     :class:`railsusp_nb.NotStableError` naming ``controller`` if it does not stabilise the loop."""
     __tracebackhide__ = True
     bound_arguments(params, track, None)
     if controller is not None:
         _checks.instance("controller", controller, Controller, "None (passive) or a controller with realisation(), "
                          "e.g. railsusp_nb.Skyhook(30e3)")
-    gradient = _checks.non_zero("gradient", gradient, 0.1)
+    climb = checked_transition(transition).climb(track.speed)
     rel = track_relative(quarter_car(params) if controller is None else _closed(params, controller))
-    return -float(rel.C[rel.outputs.index("defl")] @ np.linalg.solve(rel.A, rel.g)) * gradient * track.speed
+    return -float(rel.C[rel.outputs.index("defl")] @ np.linalg.solve(rel.A, rel.g)) * climb
 
 
 @single_threaded
 def gradient_bound(params: VehicleParams, track: RandomTrack, defl_rms: float, peak: float,
-                   force_rms: float | None = None, weighting: str | None = None, gradient: float = 0.01,
-                   accel_limit: float = 0.2, horizon: float = 30.0) -> Bound:
+                   force_rms: float | None = None, weighting: str | None = None,
+                   transition: GradientTransition = GradientTransition()) -> Bound:
     """The H2 bound that also respects the gradient: :func:`h2_bound` with a budget on the r.m.s. of the deflection
     integral, chosen (Brent's method on its logarithm) so that the gradient-transition peak deflection
-    (:func:`railsusp_nb.gradient_peak` of its controller, at ``track.speed``, ``gradient`` with 0 < |gradient| <= 0.1,
-    ``accel_limit`` [m/s²] > 0, simulated for ``horizon`` [s] of 1 … 3600 s) equals ``peak`` [m]; the settled
+    (:func:`railsusp_nb.gradient_peak` of its controller on the gradient ``transition`` at ``track.speed``) equals
+    ``peak`` [m]; the settled
     deflection is then zero (integral action). The exact bound for the three r.m.s. budgets, hence an upper
     estimate of the bound under a constraint on the peak itself (a mixed H2/peak problem this does not solve).
     Raises ``ValueError`` naming the argument for a bad one, and naming ``peak`` if no integral budget in
@@ -681,16 +681,14 @@ def gradient_bound(params: VehicleParams, track: RandomTrack, defl_rms: float, p
     __tracebackhide__ = True
     weighting = bound_arguments(params, track, weighting)
     target = _checks.positive("peak", peak, "m")
-    gradient = _checks.non_zero("gradient", gradient, 0.1)
-    accel_limit = _checks.positive("accel_limit", accel_limit, "m/s^2")
-    horizon = _checks.within("horizon", horizon, 1.0, 3600.0, "s")
+    checked_transition(transition).checked_horizon(track.speed)
     budgets = checked_budgets(params, track, defl_rms, force_rms, weighting, integral=True)
     cache: dict[float, tuple[Bound, float]] = {}
 
     def design(log_s: float) -> tuple[Bound, float]:
         if log_s not in cache:
             b = solve_bound(params, track, {**budgets, _INTEGRAL: math.exp(log_s)}, weighting)
-            cache[log_s] = (b, gradient_peak(params, b.controller, track, gradient, accel_limit, horizon))
+            cache[log_s] = (b, gradient_peak(params, b.controller, track, transition))
         return cache[log_s]
 
     def feasible(log_s: float) -> bool:

@@ -7,14 +7,14 @@ The room's public face: the rest of the package imports from here, never from it
 from __future__ import annotations
 
 from .coach_ride import POSITIONS, CoachRideQuality, coach_ride_quality, gradient_entry
-from .maps import SweepResult, sweep, sweep_points
-from .ride import RIDE_OUTPUTS, RideQuality, SkyhookDesign, gradient_grid, gradient_peak, ride_quality, skyhook_design
+from .maps import SweepResult, stable_points, sweep, sweep_points
+from .ride import RIDE_OUTPUTS, RideQuality, SkyhookDesign, gradient_peak, ride_quality, skyhook_design
 from .stability import stability_limit
 from .tradeoff import DesignPoint, best_gain, design_point, join_cutoffs, least_cost, pareto_front
 
 __all__ = [
     "RideQuality", "ride_quality", "gradient_peak", "SkyhookDesign", "skyhook_design", "RIDE_OUTPUTS",
-    "gradient_grid", "CoachRideQuality", "coach_ride_quality", "gradient_entry", "POSITIONS", "SweepResult", "sweep",
-    "sweep_points", "DesignPoint", "pareto_front", "design_point", "best_gain", "least_cost", "join_cutoffs",
+    "CoachRideQuality", "coach_ride_quality", "gradient_entry", "POSITIONS", "SweepResult", "sweep", "sweep_points",
+    "stable_points", "DesignPoint", "pareto_front", "design_point", "best_gain", "least_cost", "join_cutoffs",
     "stability_limit",
 ]

@@ -21,7 +21,7 @@ from ..random import stationary_rms
 from ..systems import LinearModel, Response, delay_step, max_time_step, simulate, wheelset_delays
 from ..threads import single_threaded
 from ..units import G_STANDARD
-from ..vehicle import CoachParams, RandomTrack, gradient_velocity, side_view, transition_horizon
+from ..vehicle import CoachParams, GradientTransition, RandomTrack, checked_transition, side_view
 
 __all__ = ["CoachRideQuality", "coach_ride_quality", "gradient_entry", "POSITIONS"]
 
@@ -104,21 +104,20 @@ def coach_ride_quality(params: CoachParams, controller: Controller | None = None
 
 @single_threaded
 def gradient_entry(params: CoachParams, controller: Controller | None = None, track: RandomTrack = RandomTrack(),
-                   gradient: float = 0.01, accel_limit: float = 0.2, horizon: float = 30.0) -> Response:
-    """The coach ``params`` under ``controller`` entering a gradient (:func:`railsusp_nb.gradient_velocity` from
-    t = 0 at the leading wheelset, ``gradient``, ``accel_limit`` [m/s²]) at the speed of ``track`` [m/s], from rest,
-    for at least ``horizon`` [s]: every wheelset meets the transition its delay later, so the front bogie climbs
-    first and the body pitches on the way. ``horizon`` (up to 1 h) must let the last wheelset finish the transition,
-    its delay plus the ramp time |gradient| V / accel_limit (a slow train reaches the gradient with its rear bogie
-    long after the front: :func:`railsusp_nb.core.vehicle.track.transition_horizon`). Simulated exactly
-    (:func:`railsusp_nb.simulate`) on the largest step of at most 10 ms and a tenth of the fastest mode's period on
-    which every delay is whole."""
+                   transition: GradientTransition = GradientTransition()) -> Response:
+    """The coach ``params`` under ``controller`` entering the gradient ``transition`` (from t = 0 at the leading
+    wheelset) at the speed of ``track`` [m/s], from rest, for at least its horizon: every wheelset meets the
+    transition its delay later, so the front bogie climbs first and the body pitches on the way. The horizon must
+    let the last wheelset finish the transition, its delay plus the ramp time |gradient| V / accel_limit (a slow
+    train reaches the gradient with its rear bogie long after the front:
+    :meth:`railsusp_nb.GradientTransition.checked_horizon`). Simulated exactly (:func:`railsusp_nb.simulate`) on the
+    largest step of at most :meth:`railsusp_nb.GradientTransition.step` on which every delay is whole."""
     __tracebackhide__ = True
     _checks.instance("track", track, RandomTrack, "a RandomTrack (its speed is the speed on the gradient)")
     system = _system(params, controller)
-    horizon = transition_horizon(horizon, gradient, track.speed, accel_limit,
-                                 float(wheelset_delays(system, track.speed).max()))
-    dt = delay_step(system, track.speed, min(0.01, max_time_step(system)))
+    horizon = checked_transition(transition).checked_horizon(
+        track.speed, float(wheelset_delays(system, track.speed).max()))
+    dt = delay_step(system, track.speed, transition.step(max_time_step(system)))
+    # the grid covers the horizon: a step that divides every delay need not divide the horizon too
     t = dt * np.arange(math.ceil(horizon / dt - 1e-9) + 1)
-    zd_t = gradient_velocity(t, gradient=gradient, speed=track.speed, accel_limit=accel_limit, start=0.0)
-    return simulate(system, t, zd_t, speed=track.speed)
+    return simulate(system, t, transition.velocity(t, track.speed), speed=track.speed)

@@ -7,7 +7,7 @@ exactly, in batches, in the eigenvector basis of A (``A = V Λ V⁻¹``, one bat
 * random track: with h = V⁻¹g and r = cV, the Lyapunov solution is diagonal in that basis and
   σ² = −W Σᵢⱼ (rᵢhᵢ)(r̄ⱼh̄ⱼ)/(λᵢ + λ̄ⱼ) — an n × n sum per point, no n² × n² Kronecker system;
 * gradient transition (:func:`railsusp_nb.gradient_velocity`, the track's speed): the exact zero-order-hold
-  recursion qᵢ[k+1] = μᵢ qᵢ[k] + γᵢ ζ[k] of each mode (μ = e^{λ dt}, γ = (μ − 1)/λ · h), all points at once, for
+  recursion qᵢ[k+1] = μᵢ qᵢ[k] + γᵢ ż_t[k] of each mode (μ = e^{λ dt}, γ = (μ − 1)/λ · h), all points at once, for
   the peak secondary deflection, and −c A⁻¹ g γV for the settled deflection on the climb.
 
 An eigenvector basis is only as good as its condition number: points whose V has cond > 1e6 (nearly repeated
@@ -19,7 +19,9 @@ by one on the real Schur form instead, as :func:`railsusp_nb.ride_quality` does.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from typing import TypeVar
 
 import numpy as np
 
@@ -30,10 +32,11 @@ from ..random import track_relative
 from ..systems import NotStableError, checked_variances, lyapunov_variances, schur, stable as is_stable, uniform_step
 from ..threads import single_threaded
 from ..units import GradientDisplay, RmsDisplay
-from ..vehicle import RandomTrack, VehicleParams, gradient_velocity, quarter_car, time_grid, transition_horizon
+from ..systems import time_step_limit
+from ..vehicle import GradientTransition, RandomTrack, VehicleParams, checked_transition, quarter_car
 from .ride import RIDE_OUTPUTS, gradient_peak, ride_quality, skyhook_design
 
-__all__ = ["SweepResult", "sweep", "sweep_points"]
+__all__ = ["SweepResult", "sweep", "sweep_points", "stable_points"]
 
 # cond(V) above which a point leaves the eigenvector basis for the Schur form (rounding grows like cond · eps)
 _COND_LIMIT = 1e6
@@ -42,6 +45,8 @@ _STRIDE = 32
 #: The most design points one sweep solves at once (each holds a few n x n complex matrices: 10⁵ points of the
 #: 8-state loop take about 0.5 GB together; a larger map is several sweeps joined with join_cutoffs).
 MAX_POINTS = 100_000
+
+T = TypeVar("T")
 
 
 @dataclass(frozen=True)
@@ -113,11 +118,10 @@ def _design_args(params: object, track: object, c_sky: object, fc: object, zeta:
 
 @single_threaded
 def sweep(params: VehicleParams, track: RandomTrack, c_sky: object, fc: object = None, zeta: float = 0.7,
-          actuator_hz: float | None = None, gradient: float = 0.01, accel_limit: float = 0.2,
-          horizon: float = 30.0) -> SweepResult:
+          actuator_hz: float | None = None, transition: GradientTransition = GradientTransition()) -> SweepResult:
     """Ride quality and gradient deflection of ``Skyhook(c, f, zeta, actuator_hz)`` for every ``c`` in ``c_sky``
     [N·s/m] and every ``f`` in ``fc`` [Hz] (``fc=None``: the ideal law), on ``track`` and on the gradient
-    transition (``gradient``, ``accel_limit`` [m/s²], at ``track.speed``) simulated for ``horizon`` [s]. The
+    ``transition`` at ``track.speed`` (:class:`railsusp_nb.GradientTransition`: 1 % at 0.2 m/s², 30 s). The
     actuator lag sits after the gain, so the loop stays affine in c_sky. (Comfort-weighted sweeps:
     :func:`sweep_points`.)
 
@@ -137,9 +141,7 @@ def sweep(params: VehicleParams, track: RandomTrack, c_sky: object, fc: object =
         raise ValueError(f"c_sky ({gains.size} gains) x fc ({len(cutoffs)} cut-offs) makes "
                          f"{gains.size * len(cutoffs)} design points; valid: at most {MAX_POINTS} per sweep (split the "
                          "cut-offs over several sweeps and railsusp_nb.join_cutoffs them)")
-    gradient = _checks.non_zero("gradient", gradient, 0.1)
-    accel_limit = _checks.positive("accel_limit", accel_limit, "m/s^2")
-    horizon = transition_horizon(horizon, gradient, track.speed, accel_limit)
+    checked_transition(transition).checked_horizon(track.speed)
     designs = [skyhook_design(params, f, zeta, actuator_hz) for f in cutoffs]
     # every design point, c-major: (c_0, f_0), (c_0, f_1), ...
     c = np.repeat(gains, len(cutoffs))
@@ -161,22 +163,17 @@ def sweep(params: VehicleParams, track: RandomTrack, c_sky: object, fc: object =
         s = np.flatnonzero(stable)
         variances, Vinv = _eigen_variances(values[s], V[s], g[s], C[s], track.intensity)
         rms[s] = np.sqrt(variances)
-        climb = gradient * track.speed
+        climb = transition.climb(track.speed)
         settled[s] = -np.einsum("bi,bi->b", C[s, 1], np.linalg.solve(A[s], g[s][..., None])[..., 0]) * climb
-        t = _gradient_time(float(np.abs(values[s]).max()), horizon)
-        zeta_t = gradient_velocity(t, gradient=gradient, speed=track.speed, accel_limit=accel_limit, start=0.0)
-        peak[s] = _gradient_peaks(values[s], V[s], Vinv, g[s], C[s, 1], zeta_t, uniform_step(t))
+        # the grid gradient_peak uses for the fastest point of the batch
+        t = transition.grid(time_step_limit(float(np.abs(values[s]).max())))
+        zd_t = transition.velocity(t, track.speed)
+        peak[s] = _gradient_peaks(values[s], V[s], Vinv, g[s], C[s, 1], zd_t, uniform_step(t))
     fc_column = np.array([np.nan if f is None else f for f in cutoffs])
     return SweepResult(
         c_sky=c, fc=np.tile(fc_column, gains.size), zeta=float(zeta),
         acc=rms[:, 0], defl=rms[:, 1], force=rms[:, 2], gradient_peak=peak, gradient_settled=settled,
         stable=stable, shape=(gains.size, len(cutoffs)))
-
-
-def _gradient_time(fastest: float, horizon: float) -> np.ndarray:
-    """The grid of :func:`railsusp_nb.core.design.ride.gradient_grid` for the fastest |λ| of the batch."""
-    limit = math.inf if fastest == 0.0 else 0.1 * 2 * math.pi / fastest
-    return time_grid(horizon, horizon / math.ceil(horizon / min(0.01, limit)))
 
 
 def _eigen_variances(values: np.ndarray, V: np.ndarray, g: np.ndarray, C: np.ndarray, intensity: float
@@ -200,9 +197,9 @@ def _eigen_variances(values: np.ndarray, V: np.ndarray, g: np.ndarray, C: np.nda
 
 
 def _gradient_peaks(values: np.ndarray, V: np.ndarray, Vinv: np.ndarray, g: np.ndarray, c: np.ndarray,
-                    zeta: np.ndarray, dt: float) -> np.ndarray:
-    """Largest |c x[k]|, k = 1 … N−1, of ``x' = A x + g ζ`` (from rest, ζ held over each step ``dt``) per point:
-    the exact zero-order-hold recursion in the eigenvector basis, qᵢ[k+1] = μᵢ qᵢ[k] + γᵢ ζ[k], every point and
+                    zd: np.ndarray, dt: float) -> np.ndarray:
+    """Largest |c x[k]|, k = 1 … N−1, of ``x' = A x + g ż_t`` (from rest, ż_t held over each step ``dt``) per point:
+    the exact zero-order-hold recursion in the eigenvector basis, qᵢ[k+1] = μᵢ qᵢ[k] + γᵢ ż_t[k], every point and
     mode at once.
 
     Once the input has reached its constant climb value v (index K), the recursion has a closed form,
@@ -213,22 +210,22 @@ def _gradient_peaks(values: np.ndarray, V: np.ndarray, Vinv: np.ndarray, g: np.n
     h = np.einsum("bij,bj->bi", Vinv, g)
     gamma = np.expm1(values * dt) / values * h        # expm1: μ − 1 without cancellation for slow modes
     r = np.einsum("bi,bij->bj", c, V)
-    constant = np.flatnonzero(zeta != zeta[-1])
-    K = 0 if constant.size == 0 else int(constant[-1]) + 1     # zeta[k] == zeta[-1] for every k >= K
+    constant = np.flatnonzero(zd != zd[-1])
+    K = 0 if constant.size == 0 else int(constant[-1]) + 1     # zd[k] == zd[-1] for every k >= K
     # p = r ∘ q, the modes' shares of the output: c x = Re Σᵢ pᵢ, and p obeys the same recursion with r ∘ γ
     p = np.zeros_like(mu)
     drive = r * gamma
     step = np.empty_like(p)
     peak = np.zeros(values.shape[0])
-    for z in zeta[:K]:                                 # the ramp: q[1] … q[K]
+    for z in zd[:K]:                                   # the ramp: q[1] … q[K]
         p *= mu
         np.multiply(drive, z, out=step)
         p += step
         np.maximum(peak, np.abs(p.real.sum(axis=1)), out=peak)
-    M = zeta.size - K                                  # samples q[K] … q[N−1] left
+    M = zd.size - K                                    # samples q[K] … q[N−1] left
     if M <= 1:
         return peak
-    p_ss = -zeta[-1] * r * h / values
+    p_ss = -zd[-1] * r * h / values
     y_ss = p_ss.real.sum(axis=1)
     d = p - p_ss
     stride = min(_STRIDE, M)
@@ -260,8 +257,8 @@ def _gradient_peaks(values: np.ndarray, V: np.ndarray, Vinv: np.ndarray, g: np.n
 
 @single_threaded
 def sweep_points(params: VehicleParams, track: RandomTrack, c_sky: object, fc: object = None, zeta: float = 0.7,
-                 actuator_hz: float | None = None, weighting: str | None = None, gradient: float = 0.01,
-                 accel_limit: float = 0.2, horizon: float = 30.0) -> SweepResult:
+                 actuator_hz: float | None = None, weighting: str | None = None,
+                 transition: GradientTransition = GradientTransition()) -> SweepResult:
     """What :func:`sweep` computes — for ``Skyhook(c, f, zeta, actuator_hz)`` at every ``c`` in ``c_sky`` [N·s/m]
     and ``f`` in ``fc`` [Hz] (``None``: the ideal law), random-track r.m.s. and gradient figures — but **point by
     point** (:func:`railsusp_nb.ride_quality`, :func:`railsusp_nb.gradient_peak`), so that it takes a comfort
@@ -275,25 +272,33 @@ def sweep_points(params: VehicleParams, track: RandomTrack, c_sky: object, fc: o
     gains, cutoffs = _design_args(params, track, c_sky, fc, zeta, actuator_hz)
     if weighting is not None:
         weighting = _weighting_name(weighting)
-    gradient = _checks.non_zero("gradient", gradient, 0.1)
-    accel_limit = _checks.positive("accel_limit", accel_limit, "m/s^2")
-    horizon = transition_horizon(horizon, gradient, track.speed, accel_limit)
-    rows = []
-    for c in gains:
-        for f in cutoffs:
-            controller = Skyhook(float(c), f, zeta, actuator_hz=actuator_hz)
-            try:
-                system = close_loop(quarter_car(params), controller)
-            except NotStableError:
-                rows.append((False, *([math.nan] * 5)))
-                continue
-            rq = ride_quality(params, controller, track, weighting)
-            rel = track_relative(system)
-            settled = -float(rel.C[rel.outputs.index("defl")] @ np.linalg.solve(rel.A, rel.g)) * gradient * track.speed
-            peak = gradient_peak(params, controller, track, gradient, accel_limit, horizon)
-            rows.append((True, rq.acc, rq.defl, rq.force, peak, settled))
-    table = np.array(rows, dtype=float)
+    checked_transition(transition).checked_horizon(track.speed)
+    climb = transition.climb(track.speed)
+
+    def figures(controller: Skyhook) -> tuple[float, ...]:
+        rq = ride_quality(params, controller, track, weighting)
+        rel = track_relative(close_loop(quarter_car(params), controller))
+        settled = -float(rel.C[rel.outputs.index("defl")] @ np.linalg.solve(rel.A, rel.g)) * climb
+        return rq.acc, rq.defl, rq.force, gradient_peak(params, controller, track, transition), settled
+
+    controllers = [Skyhook(float(c), f, zeta, actuator_hz=actuator_hz) for c in gains for f in cutoffs]
+    stable, table = stable_points(controllers, figures, 5)
     return SweepResult(c_sky=np.repeat(gains, len(cutoffs)),
                        fc=np.tile([math.nan if f is None else f for f in cutoffs], gains.size), zeta=float(zeta),
-                       acc=table[:, 1], defl=table[:, 2], force=table[:, 3], gradient_peak=table[:, 4],
-                       gradient_settled=table[:, 5], stable=table[:, 0].astype(bool), shape=(gains.size, len(cutoffs)))
+                       acc=table[:, 0], defl=table[:, 1], force=table[:, 2], gradient_peak=table[:, 3],
+                       gradient_settled=table[:, 4], stable=stable, shape=(gains.size, len(cutoffs)))
+
+
+def stable_points(points: Sequence[T], figures: Callable[[T], Sequence[float]], width: int
+                  ) -> tuple[np.ndarray, np.ndarray]:
+    """Which of ``points`` are stable and their ``figures`` as the rows of a (len(points), ``width``) table: a point
+    whose closed loop is unstable (``figures`` raises :class:`railsusp_nb.NotStableError`) gets stable False and a
+    row of NaN, so that a map or a front shows the stability boundary instead of failing."""
+    stable = np.ones(len(points), dtype=bool)
+    table = np.full((len(points), width), math.nan)
+    for i, point in enumerate(points):
+        try:
+            table[i] = figures(point)
+        except NotStableError:
+            stable[i] = False
+    return stable, table

@@ -15,7 +15,6 @@ matrices already checked.
 from __future__ import annotations
 
 import functools
-import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -27,12 +26,10 @@ from ..random import stationary_rms, track_relative
 from ..systems import LinearModel, NotStableError, lyapunov_variances, max_time_step, schur, simulate, stable
 from ..threads import single_threaded
 from ..units import RmsDisplay
-from ..vehicle import (CoachParams, RandomTrack, VehicleParams, gradient_velocity, quarter_car, time_grid,
-                       transition_horizon)
+from ..vehicle import CoachParams, GradientTransition, RandomTrack, VehicleParams, checked_transition, quarter_car
 from .coach_ride import CoachRideQuality, coach_ride_quality, gradient_entry
 
-__all__ = ["RideQuality", "ride_quality", "gradient_peak", "SkyhookDesign", "skyhook_design", "RIDE_OUTPUTS",
-           "gradient_grid"]
+__all__ = ["RideQuality", "ride_quality", "gradient_peak", "SkyhookDesign", "skyhook_design", "RIDE_OUTPUTS"]
 
 #: The outputs of a ride-quality figure: body acceleration, secondary deflection, actuator force.
 RIDE_OUTPUTS = ("zdd_v", "defl", "f_act")
@@ -147,36 +144,25 @@ def ride_quality(params: VehicleParams | CoachParams, controller: Controller | N
                        weighting=weighting)
 
 
-def gradient_grid(system: LinearModel, horizon: float) -> np.ndarray:
-    """The time grid of a gradient-transition run of ``horizon`` [s]: a step of at most 10 ms and a tenth of the
-    fastest mode's period (:func:`railsusp_nb.core.systems.response.max_time_step`), the largest such step that divides
-    ``horizon``. Shared by :func:`gradient_peak` and :func:`railsusp_nb.sweep`."""
-    return time_grid(horizon, horizon / math.ceil(horizon / min(0.01, max_time_step(system))))
-
-
 @single_threaded
 def gradient_peak(params: VehicleParams | CoachParams, controller: Controller | None = None,
-                  track: RandomTrack = RandomTrack(), gradient: float = 0.01, accel_limit: float = 0.2,
-                  horizon: float = 30.0) -> float:
-    """Largest |z_v − z_b| [m] on the gradient transition (:func:`railsusp_nb.gradient_velocity` from t = 0 at the
-    speed of ``track`` [m/s], ``gradient``, ``accel_limit`` [m/s²]), simulated for ``horizon`` [s] (long enough for
-    the ramp to end: :func:`railsusp_nb.core.vehicle.track.transition_horizon`) from rest on
-    :func:`gradient_grid` — the figure :func:`railsusp_nb.sweep` reports as ``gradient_peak``, on the same grid, so
-    that the two agree to round-off. Takes any controller. For a whole coach (:class:`railsusp_nb.CoachParams`) the
-    larger of its two ends' secondary deflections on the entry, which reaches the front bogie first
-    (:func:`railsusp_nb.core.design.coach_ride.gradient_entry` has both ends' time histories). Raises
-    ``TypeError``/``ValueError`` for a bad argument and :class:`railsusp_nb.NotStableError` for an unstable closed
-    loop."""
+                  track: RandomTrack = RandomTrack(), transition: GradientTransition = GradientTransition()) -> float:
+    """Largest |z_v − z_b| [m] on the gradient ``transition`` at the speed of ``track`` [m/s], from rest, on the
+    run's grid (:meth:`railsusp_nb.GradientTransition.grid` of the system's
+    :func:`railsusp_nb.core.systems.max_time_step`) — the figure :func:`railsusp_nb.sweep` reports as
+    ``gradient_peak``, on the same grid, so that the two agree to round-off. Takes any controller. For a whole
+    coach (:class:`railsusp_nb.CoachParams`) the larger of its two ends' secondary deflections on the entry, which
+    reaches the front bogie first (:func:`railsusp_nb.gradient_entry` has both ends' time histories). Raises
+    ``TypeError``/``ValueError`` for a bad argument (a horizon that ends on the ramp included) and
+    :class:`railsusp_nb.NotStableError` for an unstable closed loop."""
     __tracebackhide__ = True
     if isinstance(params, CoachParams):
-        entry = gradient_entry(params, controller, track, gradient, accel_limit, horizon)
+        entry = gradient_entry(params, controller, track, transition)
         return float(max(np.abs(entry["defl_front"]).max(), np.abs(entry["defl_rear"]).max()))
     _checks.instance("params", params, VehicleParams, "a VehicleParams, e.g. railsusp_nb.MK3")
     _checks.instance("track", track, RandomTrack, "a RandomTrack (its speed is the speed on the gradient)")
-    horizon = transition_horizon(horizon, gradient, track.speed, accel_limit)
+    checked_transition(transition).checked_horizon(track.speed)
     plant = quarter_car(params)
     system = plant if controller is None else close_loop(plant, controller)
-    t = gradient_grid(system, horizon)
-    response = simulate(system, t, gradient_velocity(t, gradient=gradient, speed=track.speed,
-                                                     accel_limit=accel_limit, start=0.0))
-    return float(np.abs(response["defl"]).max())
+    t = transition.grid(max_time_step(system))
+    return float(np.abs(simulate(system, t, transition.velocity(t, track.speed))["defl"]).max())

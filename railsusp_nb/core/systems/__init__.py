@@ -17,7 +17,7 @@ from .lyapunov import (LIFT_TOLERANCE, STABILITY_MARGIN, NotStableError, Schur, 
                        lifts_rigidly, lyapunov_variances, observability_gramian, refuse_unstable, schur,
                        schur_quadratic, stable, stable_schur)
 from .model import ROLES, LinearModel, pair_owner
-from .response import Response, discretise, max_time_step, simulate, uniform_step, zoh_filter
+from .response import Response, discretise, max_time_step, simulate, time_step_limit, uniform_step, zoh_filter
 
 __all__ = [
     "ROLES", "LinearModel", "pair_owner", "interconnect", "series", "feedback", "rename", "with_outputs",
@@ -25,5 +25,5 @@ __all__ = [
     "refuse_unstable", "schur_quadratic", "lyapunov_variances", "checked_variances", "covariance",
     "observability_gramian", "lifts_rigidly", "wheelset_delays", "whole_sample_shifts", "delay_step", "Mode", "modes",
     "frequency_response", "track_response", "run", "PolynomialHold", "HOLDS", "HeldFilter", "held_filter", "Response",
-    "simulate", "discretise", "max_time_step", "uniform_step", "zoh_filter",
+    "simulate", "discretise", "max_time_step", "time_step_limit", "uniform_step", "zoh_filter",
 ]

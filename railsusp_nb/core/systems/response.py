@@ -25,6 +25,7 @@ a window of the one padded record.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 
@@ -37,7 +38,7 @@ from . import blocked
 from .delays import wheelset_delays, whole_sample_shifts
 from .model import LinearModel
 
-__all__ = ["Response", "simulate", "discretise", "max_time_step", "uniform_step", "zoh_filter"]
+__all__ = ["Response", "simulate", "discretise", "max_time_step", "time_step_limit", "uniform_step", "zoh_filter"]
 
 
 @dataclass(frozen=True)
@@ -73,15 +74,20 @@ class Response:
 
 
 def max_time_step(system: LinearModel) -> float:
-    """Largest admissible time step [s]: a tenth of the period 2π/|λ| of the fastest mode of ``system``."""
+    """Largest admissible time step [s] of ``system``: :func:`time_step_limit` of its fastest mode."""
     __tracebackhide__ = True
     _checks.instance("system", system, LinearModel, "a LinearModel")
     return _max_step(system.A)
 
 
+def time_step_limit(fastest: float) -> float:
+    """Largest admissible time step [s] for a system whose fastest mode has |λ| = ``fastest`` [rad/s]: a tenth of
+    its period 2π/|λ| (coarser grids alias the bogie and filter dynamics); ∞ for a system without dynamics."""
+    return math.inf if fastest == 0.0 else 0.1 * 2 * math.pi / fastest
+
+
 def _max_step(A: np.ndarray) -> float:
-    fastest = float(np.max(np.abs(np.linalg.eigvals(A)))) if A.size else 0.0
-    return np.inf if fastest == 0.0 else 0.1 * 2 * np.pi / fastest
+    return time_step_limit(float(np.max(np.abs(np.linalg.eigvals(A)))) if A.size else 0.0)
 
 
 def uniform_step(t: np.ndarray) -> float:
@@ -155,9 +161,9 @@ def simulate(system: LinearModel, t: np.ndarray, zd_t: np.ndarray, *, speed: flo
     _checks.instance("system", system, LinearModel, "a LinearModel, e.g. railsusp_nb.quarter_car(railsusp_nb.MK3)")
     dt = uniform_step(t)
     t = np.asarray(t, dtype=float)
-    zeta = _checks.array("zd_t", zd_t, unit="m/s")
-    if zeta.shape != t.shape:
-        raise ValueError(f"zd_t must have the shape of t {t.shape}; got shape {zeta.shape}")
+    zd = _checks.array("zd_t", zd_t, unit="m/s")
+    if zd.shape != t.shape:
+        raise ValueError(f"zd_t must have the shape of t {t.shape}; got shape {zd.shape}")
     if system.G.shape[1] == 0:
         raise ValueError(f"simulate drives one disturbance, a track velocity (on several wheelsets the leading one's); "
                          f"this system has none {system.disturbances}")
@@ -167,7 +173,7 @@ def simulate(system: LinearModel, t: np.ndarray, zd_t: np.ndarray, *, speed: flo
                          "the others after (x_1 - x_j)/speed; give speed= [m/s], e.g. track.speed")
     shifts = (whole_sample_shifts(wheelset_delays(system, speed), dt) if system.G.shape[1] > 1
               else np.zeros(1, dtype=int))
-    y = _outputs(system, zeta, dt, shifts)
+    y = _outputs(system, zd, dt, shifts)
     return Response(t=t, y={name: y[k] for k, name in enumerate(system.outputs)})
 
 

@@ -12,11 +12,12 @@ from .coach_params import (AIR_SPRING, COACH_RANGES, MANCHESTER_BENCHMARK, MK3_C
 from .geometry import geometric_filters
 from .models import quarter_car, side_view
 from .params import MK3, RANGES, VehicleParams
-from .track import MAX_SAMPLES, MAX_SPEED, RandomTrack, gradient_velocity, step_velocity, time_grid, transition_horizon
+from .track import (HORIZON_RANGE, MAX_ACCEL_LIMIT, MAX_GRADIENT, MAX_SAMPLES, MAX_SPEED, MAX_TRANSITION_STEP,
+                    GradientTransition, RandomTrack, checked_transition, gradient_velocity, step_velocity, time_grid)
 
 __all__ = [
     "VehicleParams", "MK3", "RANGES", "CoachParams", "coach_from_quarter_car", "MK3_COACH", "MANCHESTER_BENCHMARK",
     "COACH_RANGES", "AIR_SPRING", "SIMPLE_SECONDARY", "quarter_car", "side_view", "geometric_filters",
-    "step_velocity", "gradient_velocity", "transition_horizon", "RandomTrack", "time_grid", "MAX_SPEED",
-    "MAX_SAMPLES",
+    "step_velocity", "gradient_velocity", "GradientTransition", "RandomTrack", "time_grid", "MAX_SPEED",
+    "MAX_SAMPLES", "checked_transition", "MAX_GRADIENT", "MAX_ACCEL_LIMIT", "HORIZON_RANGE", "MAX_TRANSITION_STEP",
 ]

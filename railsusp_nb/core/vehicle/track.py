@@ -13,11 +13,20 @@ import numpy as np
 from .. import _checks
 from .._checks import MAX_SPEED
 
-__all__ = ["step_velocity", "gradient_velocity", "transition_horizon", "RandomTrack", "time_grid", "MAX_SPEED",
-           "MAX_SAMPLES"]
+__all__ = ["step_velocity", "gradient_velocity", "GradientTransition", "RandomTrack", "time_grid", "MAX_SPEED",
+           "MAX_SAMPLES", "checked_transition", "MAX_GRADIENT", "MAX_ACCEL_LIMIT", "HORIZON_RANGE",
+           "MAX_TRANSITION_STEP"]
 
 #: The most samples a time grid may have (10⁸: 800 MB per array of doubles).
 MAX_SAMPLES = 100_000_000
+#: The steepest gradient (10 %): the small-angle track model needs a small slope.
+MAX_GRADIENT = 0.1
+#: The largest vertical acceleration of a gradient transition [m/s²]: a vertical curve felt as 1 g is no track.
+MAX_ACCEL_LIMIT = 10.0
+#: The range of a gradient-transition run's horizon [s]: from 1 s to 1 h.
+HORIZON_RANGE = (1.0, 3600.0)
+#: The largest time step of a gradient-transition run [s] (10 ms), below a tenth of the fastest mode's period.
+MAX_TRANSITION_STEP = 0.01
 
 
 def time_grid(duration: float, dt: float) -> np.ndarray:
@@ -77,45 +86,82 @@ def step_velocity(t: np.ndarray, height: float = 0.2, duration: float = 0.3, sta
     return np.where((t >= start - eps) & (t < start + duration - eps), height, 0.0)
 
 
-def gradient_velocity(t: np.ndarray, gradient: float = 0.01, speed: float = 31.0, accel_limit: float = 0.2,
-                      start: float = 1.0) -> np.ndarray:
-    """The deterministic gradient transition: from level track onto a ``gradient`` (1 % = 0.01; negative:
-    downhill) at ``speed`` [m/s], the vertical velocity moving to ``gradient × speed`` (0.31 m/s) with the vertical
-    acceleration held at ``accel_limit`` [m/s²] (0.2 m/s², as the paper states), from ``start`` [s], which must
-    lie on the grid ``t``. ``0 < |gradient| <= 0.1``: the small-angle track model needs a small slope; ``0.1 <=
-    speed <= 150`` m/s as :class:`RandomTrack`; ``0 < accel_limit <= 10`` m/s² (a vertical curve felt as 1 g is no
-    track)."""
+def _gradient(gradient: object) -> float:
     __tracebackhide__ = True
-    t = _times(t)
-    gradient = _checks.non_zero("gradient", gradient, 0.1)
-    speed = _checks.speed("speed", speed)
-    accel_limit = _checks.positive("accel_limit", accel_limit, "m/s^2")
-    if accel_limit > 10.0:
-        raise ValueError(f"accel_limit = {accel_limit!r} m/s^2 is out of range; valid range: 0 < accel_limit <= 10 "
-                         "m/s^2")
-    start = _checks.non_negative("start", start, "s")
-    if not t[0] <= start < t[-1]:
-        raise ValueError(f"start = {start!r} s is off the time grid; valid range: {t[0]:g} to {t[-1]:g} s (t)")
-    climb = gradient * speed
-    return math.copysign(1.0, climb) * np.clip(accel_limit * (t - start), 0.0, abs(climb))
+    return _checks.non_zero("gradient", gradient, MAX_GRADIENT)
 
 
-def transition_horizon(horizon: object, gradient: object, speed: float, accel_limit: object, delay: float = 0.0
-                       ) -> float:
-    """``horizon`` [s] of a run onto the gradient transition (:func:`gradient_velocity` from t = 0), checked: 1 s to
-    1 h, and long enough for the transition to be over at the last wheelset, ``delay`` [s] behind the first — its
-    ramp lasts |gradient| · speed / accel_limit. A run that ends on the ramp reports a peak the vehicle has not
-    reached yet."""
+def _accel_limit(accel_limit: object) -> float:
     __tracebackhide__ = True
-    horizon = _checks.within("horizon", horizon, 1.0, 3600.0, "s")
-    gradient = _checks.non_zero("gradient", gradient, 0.1)
     accel_limit = _checks.positive("accel_limit", accel_limit, "m/s^2")
-    needed = delay + abs(gradient) * speed / accel_limit
-    if horizon < needed:
-        where = "the rear wheelset has" if delay > 0.0 else "the vehicle has"
-        raise ValueError(f"horizon = {horizon!r} s ends before {where} finished the gradient transition at "
-                         f"{needed:.3g} s (speed {speed:g} m/s); valid range: {max(needed, 1.0):.3g} to 3600 s")
-    return horizon
+    if accel_limit > MAX_ACCEL_LIMIT:
+        raise ValueError(f"accel_limit = {accel_limit!r} m/s^2 is out of range; valid range: 0 < accel_limit <= "
+                         f"{MAX_ACCEL_LIMIT:g} m/s^2")
+    return accel_limit
+
+
+@dataclass(frozen=True)
+class GradientTransition:
+    """The gradient-transition run (the paper's §2): from level track onto ``gradient`` (1 % = 0.01; negative:
+    downhill) with the vertical acceleration held at ``accel_limit`` [m/s²] (:func:`gradient_velocity`, from
+    t = 0), simulated from rest for ``horizon`` [s]. The defaults are the paper's 1 % and 0.2 m/s², run for 30 s.
+
+    Valid ranges: ``0 < |gradient| <=`` :data:`MAX_GRADIENT`, ``0 < accel_limit <=`` :data:`MAX_ACCEL_LIMIT` m/s²,
+    ``horizon`` in :data:`HORIZON_RANGE` s; at a given speed the horizon must also outlast the ramp
+    (:meth:`checked_horizon`)."""
+
+    gradient: float = 0.01
+    accel_limit: float = 0.2
+    horizon: float = 30.0
+
+    def __post_init__(self) -> None:
+        __tracebackhide__ = True
+        object.__setattr__(self, "gradient", _gradient(self.gradient))
+        object.__setattr__(self, "accel_limit", _accel_limit(self.accel_limit))
+        object.__setattr__(self, "horizon", _checks.within("horizon", self.horizon, *HORIZON_RANGE, "s"))
+
+    def climb(self, speed: float) -> float:
+        """The vertical velocity on the gradient at ``speed`` [m/s]: gradient × speed [m/s]."""
+        return self.gradient * speed
+
+    def ramp(self, speed: float) -> float:
+        """How long the transition lasts at ``speed`` [m/s]: |gradient| · speed / accel_limit [s]."""
+        return abs(self.gradient) * speed / self.accel_limit
+
+    def velocity(self, t: np.ndarray, speed: float, start: float = 0.0) -> np.ndarray:
+        """The track velocity [m/s] of this transition at ``speed`` [m/s] on the grid ``t`` [s], from ``start``
+        [s]: :func:`gradient_velocity`."""
+        __tracebackhide__ = True
+        return gradient_velocity(t, self.gradient, speed, self.accel_limit, start)
+
+    def checked_horizon(self, speed: float, delay: float = 0.0) -> float:
+        """The horizon [s], checked to let the transition end at the last wheelset, ``delay`` [s] behind the first,
+        at ``speed`` [m/s]: a run that ends on the ramp reports a peak the vehicle has not reached yet."""
+        __tracebackhide__ = True
+        needed = delay + self.ramp(speed)
+        if self.horizon < needed:
+            where = "the rear wheelset has" if delay > 0.0 else "the vehicle has"
+            raise ValueError(f"horizon = {self.horizon!r} s ends before {where} finished the gradient transition at "
+                             f"{needed:.3g} s (speed {speed:g} m/s); valid range: {max(needed, HORIZON_RANGE[0]):.3g} "
+                             f"to {HORIZON_RANGE[1]:g} s")
+        return self.horizon
+
+    def step(self, max_dt: float) -> float:
+        """The largest step [s] a run may take on a system whose own limit is ``max_dt`` [s]: at most
+        :data:`MAX_TRANSITION_STEP`."""
+        return min(MAX_TRANSITION_STEP, max_dt)
+
+    def grid(self, max_dt: float) -> np.ndarray:
+        """The run's time grid [s]: the largest step of at most :meth:`step` (``max_dt``) that divides the
+        horizon, so that every system the same limit allows is simulated on the same samples."""
+        return time_grid(self.horizon, self.horizon / math.ceil(self.horizon / self.step(max_dt)))
+
+
+def checked_transition(transition: object) -> GradientTransition:
+    """``transition``, checked to be a :class:`GradientTransition` (``TypeError`` naming it otherwise)."""
+    __tracebackhide__ = True
+    return _checks.instance("transition", transition, GradientTransition,
+                            "a GradientTransition, e.g. railsusp_nb.GradientTransition(gradient=0.02, horizon=20.0)")
 
 
 @dataclass(frozen=True)
@@ -170,3 +216,22 @@ class RandomTrack:
             raise ValueError("t must be a uniform grid: the white-noise variance S/(2 dt) needs one dt")
         rng = np.random.default_rng(_checks.integer("seed", seed))
         return rng.normal(0.0, math.sqrt(self.velocity_psd / (2 * dt)), t.size)
+
+
+def gradient_velocity(t: np.ndarray, gradient: float = GradientTransition.gradient, speed: float = RandomTrack.speed,
+                      accel_limit: float = GradientTransition.accel_limit, start: float = 1.0) -> np.ndarray:
+    """The deterministic gradient transition: from level track onto a ``gradient`` (1 % = 0.01; negative:
+    downhill) at ``speed`` [m/s], the vertical velocity moving to ``gradient × speed`` with the vertical acceleration
+    held at ``accel_limit`` [m/s²], from ``start`` [s], which must lie on the grid ``t``. ``0 < |gradient| <=``
+    :data:`MAX_GRADIENT`; ``0.1 <= speed <= 150`` m/s as :class:`RandomTrack`; ``0 < accel_limit <=``
+    :data:`MAX_ACCEL_LIMIT` m/s². :class:`GradientTransition` holds a run's gradient, limit and horizon."""
+    __tracebackhide__ = True
+    t = _times(t)
+    gradient = _gradient(gradient)
+    speed = _checks.speed("speed", speed)
+    accel_limit = _accel_limit(accel_limit)
+    start = _checks.non_negative("start", start, "s")
+    if not t[0] <= start < t[-1]:
+        raise ValueError(f"start = {start!r} s is off the time grid; valid range: {t[0]:g} to {t[-1]:g} s (t)")
+    climb = gradient * speed
+    return math.copysign(1.0, climb) * np.clip(accel_limit * (t - start), 0.0, abs(climb))
