@@ -17,9 +17,20 @@ def cell(notebook: str, cell_id: str) -> nbformat.NotebookNode:
     return next(c for c in nbformat.read(NOTEBOOKS / notebook, as_version=4).cells if c.get("id") == cell_id)
 
 
+def _printed(cells: list[nbformat.NotebookNode]) -> str:
+    return "".join(o.get("text", "") for c in cells for o in c.outputs)
+
+
 def printed(notebook: str, cell_id: str) -> str:
     """What the cell printed (its stored stream outputs, joined)."""
-    return "".join(o.get("text", "") for o in cell(notebook, cell_id).outputs)
+    return _printed([cell(notebook, cell_id)])
+
+
+def printed_basis(notebook: str) -> str:
+    """What the cells of the stored ``notebook`` tagged ``exercise-basis`` printed: the chapter's own results that
+    its exercises' answers are checked against (found by tag, so that rewording their code breaks nothing)."""
+    cells = nbformat.read(NOTEBOOKS / notebook, as_version=4).cells
+    return _printed([c for c in cells if "exercise-basis" in c.metadata.get("tags", [])])
 
 
 def check_verdicts(key: str, wrong: object) -> None:

@@ -10,7 +10,7 @@ import pytest
 
 import railsusp_nb as rs
 from railsusp_nb.exercises import EXERCISES, ch01
-from exercise_support import cell, check_verdicts, printed
+from exercise_support import cell, check_verdicts, printed, printed_basis
 
 NOTEBOOK = "01_model.ipynb"
 
@@ -22,7 +22,7 @@ def test_the_bogie_coefficient_is_minus_k_sz_over_m_t():
 
 
 def test_the_bounce_frequency_is_the_one_the_chapter_prints():
-    shown = re.search(r"vehicle body: oscillatory, ([\d.]+) Hz", printed(NOTEBOOK, "cell-21")).group(1)
+    shown = re.search(r"vehicle body: oscillatory, ([\d.]+) Hz", printed_basis(NOTEBOOK)).group(1)
     assert f"{EXERCISES['01.2'].expected():.3f}" == shown
 
 

@@ -12,7 +12,7 @@ import pytest
 import railsusp_nb as rs
 from railsusp_nb.exercises import ch02
 from railsusp_nb.paper import PAPER_OPERATING_POINT as OP
-from exercise_support import cell, check_verdicts, printed
+from exercise_support import cell, check_verdicts, printed, printed_basis
 
 NOTEBOOK = "02_step_verification.ipynb"
 
@@ -33,7 +33,7 @@ def test_the_downhill_standing_deflection_is_the_static_formula():
 
 
 def test_the_ringing_decay_is_the_one_measured_on_the_simulation():
-    measured = float(re.search(r"peak-to-peak ratio: measured ([\d.]+)", printed(NOTEBOOK, "cell-26")).group(1))
+    measured = float(re.search(r"peak-to-peak ratio: measured ([\d.]+)", printed_basis(NOTEBOOK)).group(1))
     assert ch02.ringing_decay() == pytest.approx(measured, abs=5e-5)   # the four printed digits
 
 

@@ -12,7 +12,7 @@ from scipy.linalg import solve_continuous_lyapunov
 import railsusp_nb as rs
 from railsusp_nb.exercises import ch03, grade
 from railsusp_nb.paper import PAPER_OPERATING_POINT as OP
-from exercise_support import cell, check_verdicts, printed
+from exercise_support import cell, check_verdicts, printed, printed_basis
 
 NOTEBOOK = "03_random_track.ipynb"
 TRACK = rs.RandomTrack(OP.A_r, OP.speed)
@@ -23,7 +23,7 @@ def test_the_sampled_spread_is_that_of_a_long_sample():
     t = rs.time_grid(100.0, ch03.SAMPLE_TIME)
     assert TRACK.sample_velocity(t, seed=7).std() == pytest.approx(ch03.sampled_velocity_std(), rel=5e-3)
     # and the chapter's 1 ms sample: twice the step, 1/sqrt(2) of the spread
-    shown = float(re.search(r"velocity std ([\d.]+) m/s", printed(NOTEBOOK, "cell-05")).group(1))
+    shown = float(re.search(r"velocity std ([\d.]+) m/s", printed_basis(NOTEBOOK)).group(1))
     assert shown == pytest.approx(ch03.sampled_velocity_std(1e-3), abs=2e-3)
 
 

@@ -30,75 +30,35 @@ NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
 
-#: The figures each notebook must show: (what, a piece of the code of the cell that draws it, images in that cell).
+#: The figures each notebook must show, in page order: one for each code cell tagged ``figure`` (the README's "Cell
+#: tags"), each with at least one image on the page.
 FIGURES = {
-    "01_model": [
-        ("the mechanical network", "plots.draw_quarter_car()", 1),
-        ("free body of the air-spring mid-point", "plots.draw_midpoint_free_body()", 1),
-        ("body-acceleration frequency response", "plot_frequency_response(model", 1),
-    ],
-    "02_step_verification": [
-        ("step input (Figure 3)", "Step input (paper, Figure 3)", 1),
-        ("body acceleration (Figure 4)", "(paper, Figure 4)", 1),
-        ("body and bogie velocity (Figure 5)", "(paper, Figure 5)", 1),
-        ("body and bogie displacement (Figure 6)", "(paper, Figure 6)", 1),
-        ("gradient transition", "figures_step.plot_gradient_transition(", 1),
-        ("body ringing", "Body ringing", 1),
-    ],
-    "03_random_track": [
-        ("track spectrum", "track irregularity in space", 1),
-        ("seeded track sample", "seeded track sample (seed 1)", 1),
-        ("the whole track", "the track displacement wanders without bound", 1),
-        ("body-acceleration spectrum", "figures_response.plot_acceleration_spectrum(", 1),
-    ],
-    "04_skyhook_sweep": [
-        ("ideal skyhook (Figure 7)", "ideal skyhook (Figure 7)", 1),
-        ("practical skyhook law", "plots.draw_skyhook_practical()", 1),
-        ("random-track time histories (Figures 12-13)", "figures_skyhook.plot_time_histories(", 1),
-        ("fine gain sweep", "figures_skyhook.plot_gain_sweep(", 1),
-        ("static copies of the design panel", "display(Image(copy_panel.png()))", 2),
-    ],
-    "05_tradeoff": [
-        ("trade-off curves (Figure 11)", "figures_tradeoff.plot_figure_11(", 1),
-        ("map over (c_sky, f_c)", "map_cutoffs = np.logspace", 1),
-        ("Pareto fronts", "rs.pareto_front(design_map.acc", 1),
-        ("best design on the map", "figures_tradeoff.plot_best_design(", 1),
-        ("static copy of the trade-off panel", "Image(copy_panel.png())", 1),
-    ],
-    "06_paper_audit": [
-        ("r.m.s. of the printed model over time", "figures_audit.draw_printed_eq1_drift(", 1),
-        ("Table 3: closed loop against open loop", "figures_audit.draw_table3_against_gain(", 1),
-        ("practical skyhook: best gain", "figures_audit.draw_gain_optimum(", 1),
-    ],
-    "07_comfort_and_actuator": [
-        ("comfort weighting curves", "f = np.logspace(-1, np.log10(200.0), 600)", 1),
-        ("ride quality against actuator bandwidth", "fine = np.geomspace(0.2, 100.0, 45)", 1),
-        ("best gain against actuator bandwidth", "figures_comfort.plot_best_gain_per_bandwidth(", 1),
-        ("continuous comfort on a seeded track", "t = rs.time_grid(300.0, 1e-3)", 1),
-        ("static copy of the panel with an actuator", "copy_panel = panel.copy(actuator_hz=1.0)", 1),
-    ],
-    "08_whole_coach": [
-        ("geometric filters at two speeds", "coach_plots.plot_geometric_filters(", 1),
-        ("floor spectra and the bounce-pitch cross term", "coach_plots.plot_end_spectra(", 1),
-        ("ride over speed at the three positions", "coach_plots.plot_speed_sweep(", 1),
-        ("map over c_bounce x c_pitch", "coach_plots.plot_gain_map(", 1),
-        ("gradient entry", "coach_plots.plot_gradient_entry(", 1),
-        ("the Pade lesson", "coach_plots.plot_pade_lesson(", 1),
-        ("static copy of the coach panel", "copy_panel = panel.copy(track=", 1),
-    ],
-    "09_optimal_bound": [
-        ("the bound's fronts beside skyhook", "bound_plots.plot_fronts(", 1),
-        ("the force of each design", "bound_plots.plot_force(", 1),
-        ("the gradient catch", "bound_plots.plot_gradient_catch(", 1),
-        ("LQG against sensor noise", "bound_plots.plot_noise_sweep(", 1),
-        ("loop-transfer recovery", "bound_plots.plot_recovery(", 1),
-    ],
+    "01_model": ("the mechanical network", "free body of the air-spring mid-point",
+                 "body-acceleration frequency response"),
+    "02_step_verification": ("step input (Figure 3)", "body acceleration (Figure 4)",
+                             "body and bogie velocity (Figure 5)", "body and bogie displacement (Figure 6)",
+                             "gradient transition", "body ringing"),
+    "03_random_track": ("track spectrum", "seeded track sample", "the whole track", "body-acceleration spectrum"),
+    "04_skyhook_sweep": ("ideal skyhook (Figure 7)", "practical skyhook law",
+                         "random-track time histories (Figures 12-13)", "fine gain sweep"),
+    "05_tradeoff": ("trade-off curves (Figure 11)", "map over (c_sky, f_c)", "Pareto fronts", "best design on the map"),
+    "06_paper_audit": ("r.m.s. of the printed model over time", "Table 3: closed loop against open loop",
+                       "practical skyhook: best gain"),
+    "07_comfort_and_actuator": ("comfort weighting curves", "ride quality against actuator bandwidth",
+                                "best gain against actuator bandwidth", "continuous comfort on a seeded track",
+                                "gain errors of the sampled weightings", "continuous comfort of a recorded model ride",
+                                "continuous comfort of the shipped 3-axis example"),
+    "08_whole_coach": ("geometric filters at two speeds", "floor spectra and the bounce-pitch cross term",
+                       "ride over speed at the three positions", "map over c_bounce x c_pitch", "gradient entry",
+                       "the Pade lesson"),
+    "09_optimal_bound": ("the bound's fronts beside skyhook", "the force of each design", "the gradient catch",
+                         "LQG against sensor noise", "loop-transfer recovery"),
 }
 
-#: Notebooks with a live panel: the code that builds it. Its cell shows the note that the panel needs a kernel; a
-#: later cell holds the static copy (checked in FIGURES).
-PANELS = {"04_skyhook_sweep": "widgets.SkyhookPanel(", "05_tradeoff": "widgets.TradeoffPanel(",
-          "07_comfort_and_actuator": "widgets.SkyhookPanel(", "08_whole_coach": "coach_widgets.CoachPanel("}
+#: Notebooks with a live panel (a cell tagged ``panel``): the images of its static copies, in the cells tagged
+#: ``panel-static`` after it (04 shows the paper's design and the practical one). The panel's cell shows the note that
+#: it needs a kernel.
+PANELS = {"04_skyhook_sweep": 2, "05_tradeoff": 1, "07_comfort_and_actuator": 1, "08_whole_coach": 1}
 
 #: What a widget's text repr starts with (ipywidgets: "VBox(children=(HBox(..."): on a page it means a dead panel.
 WIDGET_REPR = re.compile(r"\b(?:VBox|HBox|FloatSlider|FloatLogSlider|IntSlider|Output|interactive)\((?:children|value)=")
@@ -106,6 +66,7 @@ WIDGET_REPR = re.compile(r"\b(?:VBox|HBox|FloatSlider|FloatLogSlider|IntSlider|O
 
 @dataclass
 class Cell:
+    tags: frozenset[str] = frozenset()                    # the notebook cell's tags (myst-nb's classes tag_<tag>)
     text: list[str] = field(default_factory=list)
     images: list[str] = field(default_factory=list)       # src of every <img>
     scripts: list[str] = field(default_factory=list)      # type of every <script>
@@ -116,8 +77,8 @@ class Cell:
 
 
 class _Page(html.parser.HTMLParser):
-    """A page written by myst-nb: its code cells (each ``<div class="cell ...">`` with its text, images and scripts),
-    every image, every address the page loads (scripts, styles, images, frames) and every link."""
+    """A page written by myst-nb: its code cells (each ``<div class="cell ...">`` with its tags, text, images and
+    scripts), every image, every address the page loads (scripts, styles, images, frames) and every link."""
 
     def __init__(self) -> None:
         super().__init__(convert_charrefs=True)
@@ -145,9 +106,10 @@ class _Page(html.parser.HTMLParser):
                 self.links.setdefault(name, attrs["href"])
         if tag == "div":
             self._depth += 1
-            if "cell" in (attrs.get("class") or "").split() and self._cell_depth is None:
+            classes = (attrs.get("class") or "").split()
+            if "cell" in classes and self._cell_depth is None:
                 self._cell_depth = self._depth
-                self.cells.append(Cell())
+                self.cells.append(Cell(tags=frozenset(c.removeprefix("tag_") for c in classes if c.startswith("tag_"))))
             return
         if self._cell_depth is None:
             return
@@ -235,14 +197,11 @@ def test_every_image_output_is_shown_in_its_cell(site):
 
 @pytest.mark.parametrize("name", sorted(FIGURES))
 def test_key_figures_are_shown(site, name):
-    cells = _parse(site.index.parent / f"{name}.html").cells
-    total = sum(len(cell.images) for cell in cells)
-    assert total >= sum(n for _, _, n in FIGURES[name]), f"{name}: {total} figures"
-    for what, code, n in FIGURES[name]:
-        drawing = [cell for cell in cells if code in cell.source]
-        assert drawing, f"{name}: no code cell contains {code!r} (the cell drawing {what}); update FIGURES"
-        found = max(len(cell.images) for cell in drawing)
-        assert found >= n, f"{name}: {what}: {found} image(s), expected {n}"
+    drawing = [cell for cell in _parse(site.index.parent / f"{name}.html").cells if "figure" in cell.tags]
+    assert len(drawing) == len(FIGURES[name]), (
+        f"{name}: {len(drawing)} cells tagged 'figure', {len(FIGURES[name])} figures listed; update FIGURES")
+    for what, cell in zip(FIGURES[name], drawing):
+        assert cell.images, f"{name}: {what}: no image in the cell tagged 'figure' that draws it"
 
 
 def test_nothing_is_loaded_from_another_host(site):
@@ -264,18 +223,23 @@ def test_mathjax_is_the_local_copy_with_its_offline_config(site):
     assert (site.index.parent / "_static/mathjax/fonts/HTML-CSS/STIX-Web/woff").is_dir()
 
 
+def test_the_chapters_with_a_panel_are_those_listed(site):
+    shown = {page.stem for page in site.pages if any("panel" in cell.tags for cell in _parse(page).cells)}
+    assert shown == set(PANELS)
+
+
 @pytest.mark.parametrize("name", sorted(PANELS))
 def test_panels_show_the_note_and_their_static_copies(site, name):
     """The panel's own cell shows the note that it needs a kernel (no widget view, no frozen sliders, no repr); its
-    figure is on the page all the same, as images in a later cell."""
+    figure is on the page all the same, as images in the later cells tagged ``panel-static``."""
     cells = _parse(site.index.parent / f"{name}.html").cells
-    at = [i for i, cell in enumerate(cells) if PANELS[name] in cell.source]
-    assert len(at) == 1, f"{name}: {len(at)} cells build the panel"
+    at = [i for i, cell in enumerate(cells) if "panel" in cell.tags]
+    assert len(at) == 1, f"{name}: {len(at)} cells tagged 'panel'"
     panel = cells[at[0]]
     assert book.PANEL_NOTE in " ".join(panel.source.split()), f"{name}: the panel's cell lacks the note"
     assert WIDGET_VIEW not in panel.scripts and not WIDGET_REPR.search(panel.source)
-    later = [cell for cell in cells[at[0] + 1:] if "panel.png()" in cell.source]
-    assert later and sum(len(cell.images) for cell in later) >= 1, f"{name}: no static copy of the panel's figure"
+    copies = sum(len(cell.images) for cell in cells[at[0] + 1:] if "panel-static" in cell.tags)
+    assert copies >= PANELS[name], f"{name}: {copies} images of the panel's static copies, expected {PANELS[name]}"
 
 
 def test_no_page_shows_a_widget(site):

@@ -2,11 +2,14 @@
 smaller orifice, c_rz = 200 kN·s/m, must show that vehicle in every later cell — the parameter table, the orifice
 time constant, the modes and the sentences under them — and never call it the MK III.
 
+The cells are found by their tags (the README's "Cell tags"): the model cell is tagged ``student-edit`` (its first
+statement, ``model = ...``, is the line replaced), the cells whose text follows the vehicle ``depends-on-vehicle``.
 The unedited run is the notebook's stored outputs (nbval proves them current), so one extra execution suffices.
 """
 
 from __future__ import annotations
 
+import ast
 import os
 import re
 from pathlib import Path
@@ -19,12 +22,8 @@ import railsusp_nb as rs
 
 ROOT = Path(__file__).resolve().parent.parent
 NOTEBOOK = ROOT / "notebooks" / "01_model.ipynb"
-MODEL_CELL = "cell-13"
-ORIGINAL = "model = rs.quarter_car(rs.MK3)\n"
 C_RZ = 2e5
-EDITED = f"model = rs.quarter_car(rs.MK3.replace(c_rz={C_RZ:g}))\n"
-#: Cells whose outputs depend on the vehicle: each must change with it.
-VEHICLE_CELLS = ("cell-13", "drift", "cell-21", "cell-22", "cell-23", "cell-24b", "cell-25", "takeaways-list")
+EDITED = f"model = rs.quarter_car(rs.MK3.replace(c_rz={C_RZ:g}))"
 
 
 def _text(cell: nbformat.NotebookNode) -> str:
@@ -39,9 +38,24 @@ def _text(cell: nbformat.NotebookNode) -> str:
     return "".join(parts)
 
 
+def _tagged(nb: nbformat.NotebookNode, tag: str) -> list[nbformat.NotebookNode]:
+    return [c for c in nb.cells if tag in c.metadata.get("tags", [])]
+
+
+def _model_cell(nb: nbformat.NotebookNode) -> nbformat.NotebookNode:
+    (cell,) = _tagged(nb, "student-edit")
+    return cell
+
+
+def _vehicle_text(nb: nbformat.NotebookNode) -> str:
+    """The text of every cell whose outputs follow the vehicle, one after the other."""
+    return "\n".join(_text(c) for c in _tagged(nb, "depends-on-vehicle"))
+
+
 def _later(nb: nbformat.NotebookNode) -> list[nbformat.NotebookNode]:
-    ids = [c.get("id") for c in nb.cells]
-    return [c for c in nb.cells[ids.index(MODEL_CELL) + 1:] if c.cell_type == "code"]
+    model = _model_cell(nb)
+    start = next(i for i, c in enumerate(nb.cells) if c is model)
+    return [c for c in nb.cells[start + 1:] if c.cell_type == "code"]
 
 
 @pytest.fixture(scope="module")
@@ -52,17 +66,16 @@ def stored() -> nbformat.NotebookNode:
 @pytest.fixture(scope="module")
 def edited(stored) -> nbformat.NotebookNode:
     nb = nbformat.reads(nbformat.writes(stored), as_version=4)
-    cell = next(c for c in nb.cells if c.get("id") == MODEL_CELL)
-    assert cell.source.startswith(ORIGINAL), "the model cell no longer starts with the line a student edits"
-    cell.source = EDITED + cell.source[len(ORIGINAL):]
+    cell = _model_cell(nb)
+    first = ast.parse(cell.source).body[0]
+    assert isinstance(first, ast.Assign) and [ast.unparse(t) for t in first.targets] == ["model"], (
+        "the cell tagged 'student-edit' no longer starts by setting `model`, the line a student edits")
+    lines = cell.source.splitlines(keepends=True)
+    cell.source = "".join([*lines[:first.lineno - 1], EDITED + "\n", *lines[first.end_lineno:]])
     env = {k: v for k, v in os.environ.items() if k != "MPLBACKEND"}
     NotebookClient(nb, kernel_name="python3", timeout=600, record_timing=False,
                    resources={"metadata": {"path": str(NOTEBOOK.parent)}}).execute(env=env)
     return nb
-
-
-def _cell(nb: nbformat.NotebookNode, cell_id: str) -> nbformat.NotebookNode:
-    return next(c for c in nb.cells if c.get("id") == cell_id)
 
 
 def test_later_cells_read_the_vehicle_from_the_model():
@@ -74,25 +87,27 @@ def test_later_cells_read_the_vehicle_from_the_model():
 
 
 def test_the_parameter_table_and_the_orifice_time_constant_follow_the_edit(edited):
-    table = _text(_cell(edited, MODEL_CELL))
+    table = _text(_model_cell(edited))
     assert re.search(r"^c_rz\s+200000\s+N·s/m$", table, re.M), table
     assert "vehicle: MK III with c_rz = 200 kN·s/m" in table
     p = rs.MK3.replace(c_rz=C_RZ)
-    estimates = _text(_cell(edited, "cell-22"))
+    estimates = _vehicle_text(edited)
     assert f"orifice time constant c_rz/(k_sz+k_rz) = {1e3 * p.c_rz / (p.k_sz + p.k_rz):.1f} ms" in estimates
     assert "= 30.0 ms" not in estimates
 
 
 def test_the_modes_and_the_prose_follow_the_edit(edited):
     body = next(m for m in rs.modes(rs.quarter_car(rs.MK3.replace(c_rz=C_RZ))) if m.owner == "z_v")
-    assert f"vehicle body: oscillatory, {body.natural_hz:.3f} Hz" in _text(_cell(edited, "cell-21"))
-    assert f"**{body.natural_hz:.3f} Hz**, {100 * body.damping:.1f} % of critical damping" in _text(
-        _cell(edited, "cell-23"))
+    text = _vehicle_text(edited)
+    assert f"vehicle body: oscillatory, {body.natural_hz:.3f} Hz" in text
+    assert f"**{body.natural_hz:.3f} Hz**, {100 * body.damping:.1f} % of critical damping" in text
 
 
 def test_every_vehicle_dependent_output_changes(stored, edited):
-    for cell_id in VEHICLE_CELLS:
-        assert _text(_cell(edited, cell_id)) != _text(_cell(stored, cell_id)), cell_id
+    pairs = list(zip(_tagged(stored, "depends-on-vehicle"), _tagged(edited, "depends-on-vehicle")))
+    assert len(pairs) >= 2
+    for before, after in pairs:
+        assert _text(after) != _text(before), before.get("id")
 
 
 def test_no_later_output_claims_the_mk_iii_for_the_edited_vehicle(edited):
