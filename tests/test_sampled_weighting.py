@@ -13,8 +13,7 @@ import pytest
 from scipy import integrate, interpolate, ndimage, signal
 
 import railsusp_nb as rs
-from railsusp_nb.core.comfort import (BAND_LOW_HZ, F_TOP_RATIO, weighting as comfort, weighting_error as we,
-                                      weighting_filter)
+from railsusp_nb.core.comfort import BAND_LOW_HZ, F_TOP_RATIO, sampled, weighting_error as we, weighting_filter
 from railsusp_nb.core.systems import zoh_filter
 
 RATES = (100.0, 200.0, 500.0, 1000.0)
@@ -44,7 +43,7 @@ def periodic_signal(fs: float, seconds: float, psd, seed: int, top_hz: float | N
     return np.fft.irfft(spectrum, n), spectrum
 
 
-def steady_weighted(x: np.ndarray, fs: float, weighting: str, hold: str = comfort.CHOSEN_HOLD) -> np.ndarray:
+def steady_weighted(x: np.ndarray, fs: float, weighting: str, hold: str = sampled.CHOSEN_HOLD) -> np.ndarray:
     """The weighted periodic signal in steady state: four periods filtered, the third kept (the slowest transient,
     e^{-1.78 t}, is below 1e-30 after two 20 s periods; the fourth keeps the spline's mirrored end away, whose
     influence decays as 0.43^n samples)."""
@@ -205,7 +204,7 @@ def test_recursion_against_a_plain_state_space_loop_near_z_equal_1():
     rng = np.random.default_rng(5)
     u = np.cumsum(rng.normal(size=20_000)) * 1e-2
     y = rs.weight_signal(u, fs=fs, weighting="Wb")
-    held = comfort.held_weighting("Wb", 1 / fs, "quintic spline")
+    held = sampled.held_weighting("Wb", 1 / fs, "quintic spline")
     A, B, C, phi, gamma = held.A, held.B, held.C, held.phi, held.gamma
     c = ndimage.spline_filter1d(u, order=5, mode="mirror")
     padded = np.concatenate([c[2:0:-1], c, c[-2:-5:-1]])             # c[-k] = c[k], c[n-1+k] = c[n-1-k]

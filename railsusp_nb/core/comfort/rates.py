@@ -2,14 +2,14 @@
 
 **The rule** (ours, not a clause of EN 12299, whose text was not available to us). The weightings are band-limited to
 0.4–100 Hz (their f₁, f₂), and ISO 2631-1 considers 0.5–80 Hz for comfort. A signal sampled at fs holds nothing above
-fs/2, and the weighting's discretisation (the quintic-spline hold, :mod:`railsusp_nb.core.comfort`) is within 1 % of
-the analog gain up to 0.3·fs (:data:`F_TOP_RATIO`; tests), so the band evaluated is 0.4 Hz … min(80 Hz, 0.3·fs)
-(:func:`evaluated_band`): all of it from fs ≈ 267 Hz. The band must reach 30 Hz, nearly an octave above W_b's upper
-corner (f₃ = f₄ = 16 Hz, where it turns from acceleration- to velocity-proportional; W_d's is at 2 Hz), so that the
-corner and the first part of the band above it are evaluated within 1 %: with 0.3·fs that is fs ≥ 100 Hz
-(:data:`MIN_RATE_HZ`), the lowest of the common recording rates (phone apps; comfpy's example is at 200 Hz). For the
-MK III quarter car 99.99 % of the W_b-weighted mean square of the body acceleration lies below 30 Hz; a real car body
-with flexible modes may carry more above, which is what a higher rate buys.
+fs/2, and the weighting's discretisation (the quintic-spline hold, :mod:`railsusp_nb.core.comfort.sampled`) is
+within 1 % of the analog gain up to 0.3·fs (:data:`F_TOP_RATIO`; tests), so the band evaluated is 0.4 Hz …
+min(80 Hz, 0.3·fs) (:func:`evaluated_band`): all of it from fs ≈ 267 Hz. The band must reach 30 Hz, nearly an octave
+above W_b's upper corner (f₃ = f₄ = 16 Hz, where it turns from acceleration- to velocity-proportional; W_d's is at
+2 Hz), so that the corner and the first part of the band above it are evaluated within 1 %: with 0.3·fs that is
+fs ≥ 100 Hz (:data:`MIN_RATE_HZ`), the lowest of the common recording rates (phone apps; comfpy's example is at
+200 Hz). For the MK III quarter car 99.99 % of the W_b-weighted mean square of the body acceleration lies below
+30 Hz; a real car body with flexible modes may carry more above, which is what a higher rate buys.
 """
 
 from __future__ import annotations

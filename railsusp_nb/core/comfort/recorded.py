@@ -1,5 +1,7 @@
 """EN 12299 comfort of sampled accelerations (a recording, or a simulation's output): the continuous comfort C_c, the
-mean-comfort index N_MV by the standard method, and Sperling's W_z per axis, collected in a :class:`ComfortReport`.
+mean-comfort index N_MV by the standard method, and Sperling's W_z per axis
+(:func:`railsusp_nb.sperling_index_sampled`, :mod:`railsusp_nb.core.comfort.sperling`), collected in a
+:class:`ComfortReport`.
 
 **Continuous comfort** C_c: the frequency-weighted acceleration (W_d longitudinally and laterally, W_b vertically;
 :func:`railsusp_nb.comfort_series` of :func:`railsusp_nb.weight_signal`, exact and without lag) and its plain r.m.s.
@@ -33,12 +35,6 @@ separate measuring zones, pass each zone's series; ``count`` says how many value
 refuses ``n_mv`` (a ``ValueError`` that says which axes are missing) and offers ``partial``, the index over the axes
 it has, labelled as such.
 
-**Sperling's W_z** per axis: W_z = (√2 · 100 a_B)^0.3 with a_B the B-weighted r.m.s. [m/s²] over the record (after
-``settle``; :func:`railsusp_nb.sperling_index` gives the model's exactly), vertically with B, laterally with
-B_y = 1.25 B — the lateral factor of comfpy (``comfpy/filters.py``, ``By``) and of a public
-``SperlingComfortProfile`` implementation citing Gangadharan's eqs. (7)–(8); so W_z,y = 1.25^0.3 × the vertical
-formula applied to the lateral signal. Sperling's method as found has no longitudinal weighting: no W_z for x.
-
 Accelerations in m/s² (EN 12299's unit; ``ComfortSeries.rms_pct_g`` gives %g), times in s, N_MV and W_z
 dimensionless.
 """
@@ -56,15 +52,13 @@ from .. import _checks
 from ..threads import single_threaded
 from .rates import evaluated_band, sample_rate
 from .recording import AXES, Recording
-from .weighting import ComfortSeries, check_blocks, comfort_series, samples_in, weight_signal, wz_from_weighted_rms
+from .sampled import ComfortSeries, check_blocks, comfort_series, samples_in
+from .sperling import SPERLING_FACTOR, sperling_index_sampled
 
-__all__ = ["EN12299_WEIGHTING", "SPERLING_FACTOR", "WINDOW_S", "MeanComfort", "mean_comfort", "sperling_index_sampled",
-           "ComfortReport", "comfort_report"]
+__all__ = ["EN12299_WEIGHTING", "WINDOW_S", "MeanComfort", "mean_comfort", "ComfortReport", "comfort_report"]
 
 #: EN 12299's weighting per axis.
 EN12299_WEIGHTING = MappingProxyType({"x": "Wd", "y": "Wd", "z": "Wb"})
-#: Sperling's frequency weighting per axis, as a factor on the vertical B(f); no longitudinal weighting.
-SPERLING_FACTOR = MappingProxyType({"y": 1.25, "z": 1.0})
 #: EN 12299's block length of the continuous comfort [s].
 WINDOW_S = 5.0
 
@@ -179,29 +173,6 @@ def _blocks(series: ComfortSeries) -> str:
     n = series.t.size
     return (f"1 block ending at {series.t[0]:.6g} s" if n == 1
             else f"{n} blocks ending at {series.t[0]:.6g} s … {series.t[-1]:.6g} s")
-
-
-@single_threaded
-def sperling_index_sampled(acc: object, t: object = None, axis: str = "z", settle: float = 0.0, *,
-                           fs: float | None = None) -> float:
-    """Sperling's W_z of the sampled acceleration ``acc`` [m/s²] on the grid ``t`` [s] (or at the rate ``fs`` [Hz])
-    along ``axis`` (``"z"`` vertical or ``"y"`` lateral; module docstring), over the record after ``settle`` seconds:
-    (√2 · 100 · f_a a_B)^0.3 with a_B the r.m.s. of the B-weighted signal (:func:`railsusp_nb.weight_signal`) and
-    f_a = 1.25 laterally. Raises ``ValueError`` for x (no longitudinal weighting), a bad axis, or a settle that leaves
-    no samples."""
-    __tracebackhide__ = True
-    _checks.instance("axis", axis, str, f"a vehicle axis with a Sperling weighting, one of {tuple(SPERLING_FACTOR)}")
-    if axis not in SPERLING_FACTOR:
-        raise ValueError(f"axis = {axis!r} has no Sperling weighting; valid: {tuple(SPERLING_FACTOR)} (Sperling's "
-                         "method as sourced weights vertical and lateral motion only)")
-    weighted = weight_signal(acc, t, "sperling", fs=fs)
-    rate = sample_rate(fs, t)
-    start = samples_in("settle", settle, rate, minimum=0)
-    if start >= weighted.size:
-        raise ValueError(f"settle = {settle!r} s leaves no samples of the record ({weighted.size} samples, "
-                         f"{weighted.size / rate:.6g} s at fs = {rate:.6g} Hz); valid range: 0 to "
-                         f"{(weighted.size - 1) / rate:.6g} s")
-    return wz_from_weighted_rms(SPERLING_FACTOR[axis] * math.sqrt(float(np.mean(weighted[start:] ** 2))))
 
 
 @dataclass(frozen=True)

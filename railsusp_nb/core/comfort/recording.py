@@ -53,7 +53,7 @@ import numpy as np
 from .. import _checks
 from ..systems import Response, uniform_step
 from ..units import G_STANDARD
-from .weighting import acceleration_output
+from .weightings import acceleration_output
 
 __all__ = ["AXES", "UNITS", "EXAMPLE_RIDE", "Recording", "read_recording", "write_recording",
            "recording_from_response"]

@@ -4,8 +4,8 @@ gain error tabulated over frequency at the common sample rates, and the phase er
 The discretisations compared (:data:`COMPARED`) are the holds of :mod:`railsusp_nb.core.systems.hold` (the analog filter
 solved exactly for a stated signal between the samples: zero-order hold, first-order hold, cubic and quintic
 splines) and the bilinear (Tustin) map, an exact frequency map H_d(e^{jθ}) = W(j·2fs·tan(θ/2)). Why the quintic
-spline is the one :func:`railsusp_nb.weight_signal` uses is in :mod:`railsusp_nb.core.comfort`; this module gives the
-numbers behind it.
+spline is the one :func:`railsusp_nb.weight_signal` uses is in :mod:`railsusp_nb.core.comfort.sampled`; this module
+gives the numbers behind it.
 """
 
 from __future__ import annotations
@@ -21,7 +21,8 @@ from .. import _checks
 from ..systems import HOLDS, frequency_response
 from ..threads import single_threaded
 from .rates import checked_rate, evaluated_band
-from .weighting import CHOSEN_HOLD, held_weighting, weighting_block, weighting_name
+from .sampled import CHOSEN_HOLD, held_weighting
+from .weightings import weighting_block, weighting_name
 
 __all__ = ["COMPARED", "THIRD_OCTAVES_HZ", "discrete_response", "gain_error", "GainErrorTable", "gain_error_table"]
 

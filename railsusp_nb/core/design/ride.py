@@ -1,5 +1,5 @@
 """Ride quality of a design point: the three r.m.s. figures the paper reports (Tables 2 and 3), optionally with the
-body acceleration frequency-weighted for comfort (EN 12299, :mod:`railsusp_nb.core.comfort`), and the peak
+body acceleration frequency-weighted for comfort (EN 12299, :mod:`railsusp_nb.core.comfort.weightings`), and the peak
 deflection on the gradient transition.
 
 **Why a design point is fast.** A skyhook loop is affine in its gain: the law's output scales with c_sky and no

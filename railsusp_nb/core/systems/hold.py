@@ -19,7 +19,7 @@ coefficients; its rounding is that of the one-step recursion, also for poles nea
 1 kHz: z = 0.998), where the coefficients of a second-order direct form would lose digits.
 
 A symmetric hold (the first-order hold, the splines) has no lag; the zero-order hold lags by half a sample. Which
-hold the comfort weightings use, and why, is in :mod:`railsusp_nb.core.comfort`.
+hold the comfort weightings use, and why, is in :mod:`railsusp_nb.core.comfort.sampled`.
 """
 
 from __future__ import annotations

@@ -1,5 +1,6 @@
-"""Ride comfort: the frequency weightings of EN 12299 / ISO 2631, weighted r.m.s. values by covariance analysis,
-Sperling's ride index Wz, and the EN 12299 continuous-comfort series.
+"""The analog frequency weightings of ride comfort (EN 12299, ISO 2631, BS 6841, and Sperling's B): their gains, their
+filters, a system with a weighting connected to an acceleration output, and its exact weighted r.m.s. by covariance
+analysis.
 
 **The weightings** are continuous filters built from the standards' stages (ISO 2631-1:1997 Annex A; ISO 8041;
 EN 12299:2009 Annex A; BS 6841:1987), with ω_i = 2π f_i and s the Laplace variable:
@@ -51,45 +52,17 @@ not argued.
   (15.915 Hz): W_b 0.8126, W_d 0.1261 (ZETLAB "Frequency weighting functions" product page, which cites
   ISO 2631-4 and ISO 2631-1).
 
-**Sperling's ride index** W_z (vertical): for one sinusoid of amplitude â [cm/s²] at f [Hz] Sperling's index is
-W_z = 0.896 (â³ F(f)/f)^(1/10) with his frequency factor F(f); written as W_z = (â B(f))^0.3, the weighting B is
-fitted by the rational function
+**Sperling's weighting** B (the name ``"sperling"``): the weighting of Sperling's ride index, W_z = (â B(f))^0.3 for
+one sinusoid of amplitude â (:mod:`railsusp_nb.core.comfort.sperling`), fitted by the rational function
 
     B(f) = 0.588 √[(1.911 f² + (0.25 f²)²) / ((1 − 0.277 f²)² + (1.563 f − 0.0368 f³)²)]
 
 (Garg & Dukkipati, *Dynamics of Railway Vehicle Systems*, 1984; K. V. Gangadharan's eqs. (7)–(8), as transcribed
-in ``comfpy/filters.py`` ``Bz`` and in a public ``SperlingComfortProfile`` implementation). For a random response
-the components are combined quadratically (the "2nd power integration and 6.67th root" algorithm, as opposed to
-3rd power and 10th root; Proc. IMechE F, doi:10.1177/09544097251358061): with the one-sided PSD S_a(f) of the
-acceleration in (cm/s²)²/Hz and â² = 2 × mean square,
+in ``comfpy/filters.py`` ``Bz`` and in a public ``SperlingComfortProfile`` implementation). The fit is a proper
+rational function of s/2π, so B is a third-order filter, and it weights a system or a sampled signal
+(:mod:`railsusp_nb.core.comfort.sampled`) exactly as the standards' weightings do.
 
-    W_z = (2 ∫₀^∞ B(f)² S_a(f) df)^0.15 = (√2 · a_B)^0.3,   a_B the B-weighted r.m.s. [cm/s²],
-
-which is 4.42 a_B^0.3 with a_B in m/s², the form of the same public implementations. The fit B is itself a
-proper rational function of s/2π, so W_z too is computed exactly, by covariance analysis with B as a filter.
-
-**Sampled signals** (a recording, or a simulation's output): :func:`weight_signal` applies a weighting to the
-samples, and :func:`comfort_series` takes EN 12299's 5 s r.m.s. values of the result. A sample is a *point* of a
-signal band-limited below fs/2, so the weighting joins the samples by the interpolating quintic spline and solves the
-analog filter exactly under it (:mod:`railsusp_nb.core.systems.hold`). Compared against the analog filter at 100, 200, 500
-and 1000 Hz (:func:`railsusp_nb.gain_error_table`; the tests pin what follows):
-
-* the bilinear (Tustin) map warps the frequency axis: at 200 Hz, 32 Hz is evaluated at (fs/π)·tan(π·32/200) =
-  35.0 Hz, a W_b gain error of −8.8 %; pre-warping makes it exact at one frequency only and moves every other;
-* the zero-order hold (each sample held as a step, as :func:`railsusp_nb.simulate` holds its input) lags by half a
-  sample at every rate and loses 2.4 % at 16 Hz at 100 Hz;
-* the first-order hold removes the lag but doubles the gain error (its kernel's spectrum is sinc², the step's sinc):
-  −8.8 % at 16 Hz at 100 Hz;
-* a symmetric spline has no lag and converges to the ideal band-limited interpolation as its degree grows: the
-  quintic spline is within 0.2 % of the analog gain up to 0.25·fs and within 1 % up to 0.3·fs for every weighting
-  here, at any rate, with a phase error below 1e-3 samples. Degree 5 is the highest of
-  ``scipy.ndimage.spline_filter1d``, and it already meets 1 % to 0.3·fs.
-
-Rates from 100 Hz up are accepted, and the band evaluated within 1 % is 0.4 Hz … min(80 Hz, 0.3·fs)
-(:mod:`railsusp_nb.core.comfort.rates` states the rule and why).
-
-Everything is SI (accelerations in m/s²) except W_z, which is dimensionless by Sperling's definition (cm/s²
-inside).
+Accelerations in m/s² (SI); the weightings are dimensionless.
 """
 
 from __future__ import annotations
@@ -104,17 +77,13 @@ import numpy as np
 
 from .. import _checks
 from ..random import stationary_rms
-from ..systems import HOLDS, HeldFilter, LinearModel, Response, held_filter, series
+from ..systems import LinearModel, series
 from ..threads import single_threaded
-from ..units import G_STANDARD
 from ..vehicle import RandomTrack
-from .rates import sample_rate
 
-__all__ = ["Weighting", "WEIGHTINGS", "ISO_2631_1_TABLE_3", "ISO_8041_AT_100_RAD_S", "weighting_gain",
-           "weighting_filter", "weighted_system", "weighted_rms", "sperling_gain", "sperling_index",
-           "sperling_index_from_psd", "CHOSEN_HOLD", "weight_signal", "ComfortSeries", "comfort_series",
-           "acceleration_output", "check_blocks", "weighting_name", "samples_in", "wz_from_weighted_rms",
-           "weighting_block", "held_weighting"]
+__all__ = ["Weighting", "WEIGHTINGS", "ISO_2631_1_TABLE_3", "ISO_8041_AT_100_RAD_S", "weighting_name", "weighting_gain",
+           "sperling_gain", "weighting_block", "weighting_filter", "acceleration_output", "weighted_system",
+           "weighted_rms"]
 
 _SQRT_HALF = 1.0 / math.sqrt(2.0)
 #: Where the upward step is 1: "low" frequency (EN 12299, BS 6841) or "high" (ISO 2631, ISO 8041).
@@ -241,6 +210,8 @@ _NAMES = (*WEIGHTINGS, "sperling")
 
 
 def weighting_name(weighting: object) -> str:
+    """``weighting`` if it names a weighting (a name of :data:`WEIGHTINGS` or ``"sperling"``); ``TypeError`` for a
+    non-text, ``ValueError`` naming the valid names otherwise."""
     __tracebackhide__ = True
     return _checks.choice("weighting", weighting, _NAMES, "weighting")
 
@@ -390,172 +361,3 @@ def weighted_rms(system: LinearModel, track: RandomTrack, weighting: str = "Wb",
     weighted = weighted_system(system, weighting, output)
     name = f"{output}_{weighting_name(weighting)}"
     return stationary_rms(weighted, track, (name,))[name]
-
-
-def wz_from_weighted_rms(weighted_rms_si: float) -> float:
-    """Sperling's W_z from the B-weighted r.m.s. [m/s²]: (√2 · 100 a_B)^0.3 (module docstring)."""
-    return float((math.sqrt(2.0) * 100.0 * weighted_rms_si) ** 0.3)
-
-
-@single_threaded
-def sperling_index(system: LinearModel, track: RandomTrack, output: str = "zdd_v") -> float:
-    """Sperling's ride index W_z of the vertical acceleration ``output`` [m/s²] of ``system`` on ``track``, exactly:
-    W_z = (√2 a_B)^0.3 with a_B the B-weighted r.m.s. in cm/s², by covariance analysis (module docstring).
-    Passenger perception (Table 4 of doi:10.1007/s40864-015-0007-8): 1 just noticeable, 2 clearly noticeable,
-    2.5 more pronounced but not unpleasant, 3 strong, irregular but still tolerable, 3.25 very irregular, 3.5
-    extremely irregular, unpleasant, 4 extremely unpleasant, prolonged exposure harmful. ``ValueError`` for an output
-    that is not a linear acceleration (``zdd_<point>``)."""
-    return wz_from_weighted_rms(weighted_rms(system, track, "sperling", output))
-
-
-def sperling_index_from_psd(f_hz: object, psd: object) -> float:
-    """Sperling's W_z from a one-sided acceleration PSD ``psd`` [(m/s²)²/Hz] sampled at the increasing frequencies
-    ``f_hz`` [Hz] (>= 0): W_z = (2 ∫ B² S_a df)^0.15 with S_a in (cm/s²)²/Hz, by the trapezoidal rule over the
-    grid given (so the band and resolution are the caller's; e.g. 0.5–30 Hz for a measured spectrum)."""
-    __tracebackhide__ = True
-    f = _frequencies(f_hz)
-    s = _checks.array("psd", psd, ndim=None, minimum=0.0, unit="(m/s^2)^2/Hz")
-    if f.ndim != 1 or f.size < 2 or np.any(np.diff(f) <= 0):
-        raise ValueError(f"f_hz must be a 1-D increasing grid of at least 2 frequencies; got shape {f.shape}")
-    if s.shape != f.shape:
-        raise ValueError(f"psd must have the shape of f_hz {f.shape}; got shape {s.shape}")
-    integrand = sperling_gain(f) ** 2 * s
-    mean_square = float(np.sum(0.5 * (integrand[1:] + integrand[:-1]) * np.diff(f)))
-    return wz_from_weighted_rms(math.sqrt(mean_square))
-
-
-#: The hold :func:`weight_signal` uses unless told otherwise (module docstring).
-CHOSEN_HOLD = "quintic spline"
-
-
-@functools.lru_cache(maxsize=64)
-def held_weighting(name: str, dt: float, hold: str) -> HeldFilter:
-    block = weighting_block(name, "a")
-    return held_filter(block.A, block.B, block.C, block.D, dt, hold)
-
-
-@single_threaded
-def weight_signal(acc: object, t: object = None, weighting: str = "Wb", *, fs: float | None = None,
-                  hold: str = CHOSEN_HOLD) -> np.ndarray:
-    """The sampled acceleration ``acc`` [m/s²] (a 1-D array of finite samples, at least 8) weighted by ``weighting``
-    (a name of :data:`WEIGHTINGS` or ``"sperling"``), sample for sample and without lag: the analog filter driven
-    exactly by the interpolating quintic spline through the samples (module docstring). Give the uniform time grid
-    ``t`` [s] of the samples or their rate ``fs`` [Hz], not both; fs >= 100 Hz (:mod:`railsusp_nb.core.comfort.rates`).
-    The filter starts in the steady state of the first sample, so an offset (gravity on a vertical sensor) causes no
-    start-up transient; the start of the signal itself still excites the filter (the 0.4 Hz high pass decays as
-    e^{−1.78 t}: below 1e-4 after 5 s). ``hold`` selects another discretisation of
-    :data:`railsusp_nb.core.systems.hold.HOLDS`, for comparison. Returns the weighted acceleration [m/s²] at the same
-    instants.
-
-    Raises ``TypeError``/``ValueError`` for a bad rate or grid, a non-finite or too short signal, or an unknown
-    weighting or hold."""
-    __tracebackhide__ = True
-    name = weighting_name(weighting)
-    rate = sample_rate(fs, t)
-    a = _checks.array("acc", acc, unit="m/s^2")
-    if t is not None and a.shape != np.shape(t):
-        raise ValueError(f"acc must have the shape of t {np.shape(t)}; got shape {a.shape}")
-    if a.size < 8:
-        raise ValueError(f"acc has {a.size} samples; valid: at least 8 (the spline reaches 3 samples either side)")
-    return held_weighting(name, 1.0 / rate, _checks.choice("hold", hold, tuple(HOLDS), "hold")).filter(a)
-
-
-def samples_in(name: str, seconds: object, fs: float, minimum: int) -> int:
-    """``seconds`` [s] as a whole number (>= ``minimum``) of samples at ``fs`` [Hz]; ``ValueError`` otherwise."""
-    __tracebackhide__ = True
-    x = _checks.non_negative(name, seconds, "s")
-    n = round(x * fs)
-    if n < minimum or abs(n - x * fs) > 1e-6 * max(1.0, x * fs):
-        raise ValueError(f"{name} = {seconds!r} s is not a whole number (>= {minimum}) of samples at fs = "
-                         f"{fs:.6g} Hz; valid: a multiple of {1 / fs:.6g} s")
-    return n
-
-
-def check_blocks(n: int, fs: float, steps: int, start: int, window: object, settle: object) -> None:
-    """``ValueError`` unless ``n`` samples at ``fs`` [Hz] hold one block of ``steps`` samples (``window`` [s]) after
-    ``start`` samples (``settle`` [s]), naming the parameter to change and its valid range for this record."""
-    __tracebackhide__ = True
-    if steps <= n - start:
-        return
-    record = f"the record holds {n} samples ({n / fs:.6g} s at fs = {fs:.6g} Hz)"
-    room = n - start
-    if start == 0 or steps > n:
-        limit = f"{room / fs:.6g} s" if room >= 1 else f"{n / fs:.6g} s with settle = 0 (this settle leaves no sample)"
-        raise ValueError(f"window = {window!r} s is too long: {record}, {max(0, room)} of them after settle = "
-                         f"{settle!r} s, shorter than one window of {steps} samples; valid range: {1 / fs:.6g} s to "
-                         f"{limit} (a whole number of samples)")
-    raise ValueError(f"settle = {settle!r} s leaves {max(0, n - start)} samples, shorter than one window of "
-                     f"{window!r} s ({steps} samples): {record}; valid range: 0 to {(n - steps) / fs:.6g} s")
-
-
-@dataclass(frozen=True)
-class ComfortSeries:
-    """Consecutive ``window``-second r.m.s. values ``rms`` [m/s²] of an acceleration weighted by ``weighting``,
-    each at the end time ``t`` [s] of its window: EN 12299's continuous comfort C_C(t), the 5 s running r.m.s. of the
-    weighted acceleration, sampled once per window — the 5 s values from which the mean-comfort indices take their
-    percentiles. Checked on construction: ``t`` increasing and finite, ``rms`` finite and >= 0, one value per time,
-    at least one; ``weighting`` a name of :data:`WEIGHTINGS` or ``"sperling"``; ``window`` > 0. The arrays are
-    copied and read-only."""
-
-    t: np.ndarray
-    rms: np.ndarray
-    weighting: str
-    window: float
-
-    def __post_init__(self) -> None:
-        __tracebackhide__ = True
-        t = _checks.array("t", self.t, unit="s").copy()
-        rms = _checks.array("rms", self.rms, minimum=0.0, unit="m/s^2").copy()
-        if rms.shape != t.shape:
-            raise ValueError(f"rms holds {rms.size} values and t {t.size} times; valid: one r.m.s. value per block "
-                             "end time")
-        if np.any(np.diff(t) <= 0.0):
-            k = int(np.flatnonzero(np.diff(t) <= 0.0)[0])
-            raise ValueError(f"t[{k + 1}] = {float(t[k + 1])!r} s does not follow t[{k}] = {float(t[k])!r} s; valid: "
-                             "increasing block end times")
-        weighting_name(self.weighting)
-        object.__setattr__(self, "window", _checks.positive("window", self.window, "s"))
-        for a in (t, rms):
-            a.setflags(write=False)
-        object.__setattr__(self, "t", t)
-        object.__setattr__(self, "rms", rms)
-
-    @property
-    def rms_pct_g(self) -> np.ndarray:
-        """``rms`` in % of standard gravity (9.80665 m/s²)."""
-        return 100.0 * self.rms / G_STANDARD
-
-
-@single_threaded
-def comfort_series(acc: Response | object, t: object = None, weighting: str = "Wb", window: float = 5.0,
-                   output: str = "zdd_v", *, settle: float = 0.0, fs: float | None = None) -> ComfortSeries:
-    """The continuous-comfort series of a sampled acceleration: weighted by ``weighting`` over the whole record
-    (:func:`weight_signal`; EN 12299 uses W_b vertically, W_d longitudinally and laterally), then the plain r.m.s. over
-    consecutive blocks of ``window`` seconds (EN 12299: 5 s) from ``settle`` seconds after the first sample (the
-    filter runs through the settling time, which holds its start-up transient). ``acc`` is an array on the grid
-    ``t`` [s] (or at the rate ``fs`` [Hz], its blocks then timed from 0) or a :class:`railsusp_nb.Response` (its ``t``
-    and ``output``, default the body acceleration). A trailing part shorter than a block is dropped.
-
-    Raises ``TypeError``/``ValueError`` for a bad signal, grid or rate, a Response's output that is not a linear
-    acceleration (``zdd_<point>``), a window or settle that is not a whole number of samples, or a window longer
-    than the record after settle (each message gives the valid range for this record)."""
-    __tracebackhide__ = True
-    if isinstance(acc, Response):
-        if t is not None or fs is not None:
-            raise ValueError("give either a Response or an acceleration array with its t or fs, not both")
-        _checks.instance("output", output, str, "the name of an acceleration output of the response, e.g. 'zdd_v'")
-        samples = acc[output]
-        acceleration_output("output", output, tuple(acc.y))
-        t, acc = acc.t, samples
-    weighted = weight_signal(acc, t, weighting, fs=fs)
-    rate = sample_rate(fs, t)
-    steps = samples_in("window", window, rate, minimum=1)
-    start = samples_in("settle", settle, rate, minimum=0)
-    check_blocks(weighted.size, rate, steps, start, window, settle)
-    count = (weighted.size - start) // steps
-    blocks = weighted[start: start + count * steps].reshape(count, steps)
-    t0 = 0.0 if t is None else float(np.asarray(t, dtype=float)[0])
-    # block m spans samples start + m·steps … start + (m+1)·steps − 1 and ends with the last one's step
-    ends = t0 + (start + steps * np.arange(1, count + 1)) / rate
-    return ComfortSeries(t=ends, rms=np.sqrt(np.mean(blocks**2, axis=1)), weighting=weighting,
-                         window=float(window))
