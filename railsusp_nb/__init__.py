@@ -40,9 +40,9 @@ from .core.comfort import (EXAMPLE_RIDE, WEIGHTINGS, ComfortReport, ComfortSerie
                            sperling_index_from_psd, sperling_index_sampled, weight_signal, weighted_rms,
                            weighted_system, weighting_filter, weighting_gain, write_recording)
 from .core.control import Controller, ModalSkyhook, Skyhook, close_loop
-from .core.design import (CoachRideQuality, DesignPoint, RideQuality, SweepResult, best_gain, design_point,
-                          gradient_entry, gradient_peak, join_cutoffs, least_cost, pareto_front, ride_quality,
-                          stability_limit, sweep, sweep_points)
+from .core.design import (CoachRideQuality, DesignPoint, ModalGainSearch, RideQuality, SweepResult, WorstEnd, best_gain,
+                          design_point, gradient_entry, gradient_peak, join_cutoffs, least_cost, modal_gain_search,
+                          pareto_front, ride_quality, stability_limit, sweep, sweep_points, worst_end)
 from .core.random import (SimulatedRms, output_psd, pade_lesson, rms_from_psd, rms_from_simulation, stationary_rms,
                           track_relative)
 from .core.systems import (ROLES, LinearModel, Mode, NotStableError, Response, delay_step, feedback, frequency_response,
@@ -72,6 +72,7 @@ __all__ = [
     "MK3_COACH",
     "Margins",
     "MeanComfort",
+    "ModalGainSearch",
     "ModalSkyhook",
     "Mode",
     "NoiseSweep",
@@ -92,6 +93,7 @@ __all__ = [
     "VehicleParams",
     "WEIGHTINGS",
     "Weighting",
+    "WorstEnd",
     "best_gain",
     "bound_front",
     "close_loop",
@@ -118,6 +120,7 @@ __all__ = [
     "lqg_at_deflection",
     "margins",
     "mean_comfort",
+    "modal_gain_search",
     "modes",
     "noise_sweep",
     "noisy_ride_quality",
@@ -158,6 +161,7 @@ __all__ = [
     "weighting_filter",
     "weighting_gain",
     "with_sensor_noise",
+    "worst_end",
     "write_recording",
 ]
 __version__ = "0.2.0"

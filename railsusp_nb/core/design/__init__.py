@@ -1,5 +1,6 @@
 """Designing the skyhook: the ride quality of a design point (quarter car and coach), the gradient transition, maps
-over gain and cut-off, the trade-off and the best gain by an explicit criterion, the stability limit.
+over gain and cut-off, the trade-off and the best gain by an explicit criterion (for a coach: by its worst end, over
+the modal skyhook's two gains), the stability limit.
 
 The room's public face: the rest of the package imports from here, never from its modules.
 """
@@ -7,6 +8,7 @@ The room's public face: the rest of the package imports from here, never from it
 from __future__ import annotations
 
 from .coach_ride import POSITIONS, CoachRideQuality, coach_ride_quality, gradient_entry
+from .coach_tradeoff import ModalGainSearch, WorstEnd, modal_gain_search, worst_end
 from .maps import SweepResult, sweep, sweep_points
 from .ride import RIDE_OUTPUTS, RideQuality, SkyhookDesign, gradient_grid, gradient_peak, ride_quality, skyhook_design
 from .stability import stability_limit
@@ -16,5 +18,5 @@ __all__ = [
     "RideQuality", "ride_quality", "gradient_peak", "SkyhookDesign", "skyhook_design", "RIDE_OUTPUTS",
     "gradient_grid", "CoachRideQuality", "coach_ride_quality", "gradient_entry", "POSITIONS", "SweepResult", "sweep",
     "sweep_points", "DesignPoint", "pareto_front", "design_point", "best_gain", "least_cost", "join_cutoffs",
-    "stability_limit",
+    "stability_limit", "WorstEnd", "worst_end", "ModalGainSearch", "modal_gain_search",
 ]
