@@ -685,6 +685,44 @@ accept(
     verify=lambda r: _all_wheelsets_entered(r, 0.5),
 )
 
+WE, MGS = rs.worst_end, rs.modal_gain_search
+SHORT = rs.GradientTransition(horizon=3.0)  # the rear wheelset finishes the transition at 2.15 s at 31 m/s
+refuse("worst_end", "params=VehicleParams", lambda: WE(MK3, None, TRACK, SHORT), "params")
+refuse("worst_end", "transition=20.0", lambda: WE(COACH, None, TRACK, 20.0), "transition", 20.0)
+for _label, _v in (("-1", -1.0), ("NaN", NAN), ("inf", INF), ("str", "3")):
+    refuse("worst_end", f"sigmas={_label}", (lambda v=_v: WE(COACH, None, TRACK, SHORT, sigmas=v)), "sigmas", _v)
+accept("worst_end", "sigmas=0 (the edge)", lambda: WE(COACH, None, TRACK, SHORT, sigmas=0.0))
+for _label, _kw, _param in (
+    ("c_bounce reversed", {"c_bounce": (1e5, 0.0)}, "c_bounce"),
+    ("c_bounce NaN", {"c_bounce": (0.0, NAN)}, "c_bounce"),
+    ("c_pitch negative", {"c_pitch": (-1.0, 1e6)}, "c_pitch"),
+    ("c_pitch a number", {"c_pitch": 1e6}, "c_pitch"),
+    ("n_bounce=1", {"n_bounce": 1}, "n_bounce"),
+    ("n_pitch=2.5", {"n_pitch": 2.5}, "n_pitch"),
+    ("10^4 + designs", {"n_bounce": 101, "n_pitch": 100}, "n_bounce"),
+    ("fc=0", {"fc": 0.0}, "fc"),
+    ("zeta=NaN", {"zeta": NAN}, "zeta"),
+    ("sigmas=-1", {"sigmas": -1.0}, "sigmas"),
+    ("transition=None", {"transition": None}, "transition"),
+    ("track=None", {"track": None}, "track"),
+    ("params=VehicleParams", {"params": MK3}, "params"),
+):
+    _args = {
+        "params": COACH,
+        "track": TRACK,
+        "c_bounce": (0.0, 1e5),
+        "c_pitch": (0.0, 1e6),
+        "n_bounce": 2,
+        "n_pitch": 2,
+        "transition": SHORT,
+    } | _kw
+    refuse("modal_gain_search", _label, (lambda a=_args: MGS(**a)), _param)
+accept(
+    "modal_gain_search",
+    "2 x 2 grid from zero gains",
+    lambda: MGS(COACH, TRACK, (0.0, 1e5), (0.0, 1e6), n_bounce=2, n_pitch=2, transition=SHORT),
+)
+
 SW, SWP = rs.sweep, rs.sweep_points
 for _ep, _f in (("sweep", SW), ("sweep_points", SWP)):
     refuse(

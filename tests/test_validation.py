@@ -435,6 +435,23 @@ CASES = {
          "rear wheelset"),
         (lambda: rs.gradient_entry(rs.MK3_COACH, None, TRACK, 20.0), TypeError, "transition"),
     ],
+    "worst_end": [
+        (lambda: rs.worst_end(rs.MK3, None, TRACK), TypeError, "params"),
+        (lambda: rs.worst_end(rs.MK3_COACH, None, TRACK, sigmas=-1.0), ValueError, "sigmas"),
+        (lambda: rs.worst_end(rs.MK3_COACH, None, TRACK, 20.0), TypeError, "transition"),
+    ],
+    "modal_gain_search": [
+        (lambda: rs.modal_gain_search(rs.MK3_COACH, TRACK, (0.0, 1e5), (0.0, 1e6), n_bounce=1), ValueError,
+         "n_bounce"),
+        (lambda: rs.modal_gain_search(rs.MK3_COACH, TRACK, (1e5, 0.0), (0.0, 1e6)), ValueError, "c_bounce"),
+        (lambda: rs.modal_gain_search(rs.MK3_COACH, 31.0, (0.0, 1e5), (0.0, 1e6)), TypeError, "track"),
+    ],
+    "ModalGainSearch": [
+        (lambda: rs.ModalGainSearch(c_bounce=[0.0, 1.0], c_pitch=[0.0], acc=[[1.0]], defl=[[1.0]],
+                                    excursion=[[1.0]], stable=[[True]], feasible=[[True]], defl_budget=1.0,
+                                    travel_budget=1.0, best=(0, 0), fc=0.1, zeta=0.7, actuator_hz=None, sigmas=3.0),
+         ValueError, "acc"),
+    ],
     "pade_lesson": [
         (lambda: rs.pade_lesson(PLANT, TRACK), ValueError, "wheelset"),
         (lambda: rs.pade_lesson(COACH, TRACK, orders=(0,)), ValueError, "orders"),
@@ -555,7 +572,7 @@ NOT_ENTRY_POINTS = {
     "NotStableError", "RideQuality", "SimulatedRms", "Weighting",
     "Drift", "GainOptimum", "GradientResult", "OpenLoopRide", "OperatingPoint", "PaperRow", "StepResult",
     "TrendCheck", "Bound", "BoundFront", "Headline", "Margins", "NoiseSweep", "ParameterCase", "RecoveryRow",
-    "SkyhookFront",
+    "SkyhookFront", "WorstEnd",
 }
 
 
