@@ -44,12 +44,12 @@ from .core.design import (CoachRideQuality, DesignPoint, ModalGainSearch, RideQu
                           design_point, gradient_entry, gradient_peak, join_cutoffs, least_cost, modal_gain_search,
                           pareto_front, ride_quality, stability_limit, sweep, sweep_points, worst_end)
 from .core.random import (SimulatedRms, output_psd, pade_lesson, rms_from_psd, rms_from_simulation, stationary_rms,
-                          track_relative)
+                          track_relative, track_response)
 from .core.systems import (ROLES, LinearModel, Mode, NotStableError, Response, delay_step, feedback, frequency_response,
-                           interconnect, modes, series, simulate, track_response)
+                           interconnect, modes, series, simulate)
 from .core.units import G_STANDARD
 from .core.vehicle import (MANCHESTER_BENCHMARK, MK3, MK3_COACH, CoachParams, GradientTransition, RandomTrack,
-                           VehicleParams, geometric_filters, gradient_velocity, quarter_car, side_view, step_velocity,
+                           VehicleParams, coach, geometric_filters, gradient_velocity, quarter_car, step_velocity,
                            time_grid)
 from .present.report import text_table
 
@@ -99,6 +99,7 @@ __all__ = [
     "best_gain",
     "bound_front",
     "close_loop",
+    "coach",
     "comfort_report",
     "comfort_series",
     "delay_step",
@@ -139,7 +140,6 @@ __all__ = [
     "rms_from_psd",
     "rms_from_simulation",
     "series",
-    "side_view",
     "simulate",
     "simulate_with_noise",
     "skyhook_front",

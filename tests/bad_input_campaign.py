@@ -249,7 +249,7 @@ def run_case(c):
 MK3, COACH = rs.MK3, rs.MK3_COACH
 TRACK = rs.RandomTrack()
 QC = rs.quarter_car(MK3)
-SV = rs.side_view(COACH)
+SV = rs.coach(COACH)
 SKY = rs.Skyhook(30000.0)
 MSKY = rs.ModalSkyhook(30000.0, 30000.0)
 T2 = rs.time_grid(2.0, 1e-3)
@@ -316,8 +316,8 @@ refuse("MK3_COACH.replace", "k_sz=None (incomplete air spring)", lambda: COACH.r
 for _n in ("m_b", "J_b", "m_t", "J_t", "k_pz", "c_pz"):
     refuse(
         "MK3_COACH.replace",
-        f"{_n}=None then side_view",
-        (lambda n=_n: rs.side_view(COACH.replace(**{n: None}))),
+        f"{_n}=None then coach",
+        (lambda n=_n: rs.coach(COACH.replace(**{n: None}))),
         _n,
         None,
     )
@@ -326,9 +326,9 @@ refuse("MK3.replace", "m_b=np.array([1e4])", lambda: MK3.replace(m_b=np.array([3
 refuse("MK3.replace", "m_b=1e-3 (tiny)", lambda: MK3.replace(m_b=1e-3), "m_b", 1e-3)
 refuse("quarter_car", "a CoachParams", lambda: rs.quarter_car(COACH), "params")
 refuse("quarter_car", "None", lambda: rs.quarter_car(None), "params")
-refuse("side_view", "a VehicleParams", lambda: rs.side_view(MK3), "params")
-refuse("side_view", "a dict", lambda: rs.side_view(dataclasses.asdict(COACH)), "params")
-accept("side_view", "MANCHESTER_BENCHMARK", lambda: rs.side_view(BENCH))
+refuse("coach", "a VehicleParams", lambda: rs.coach(MK3), "params")
+refuse("coach", "a dict", lambda: rs.coach(dataclasses.asdict(COACH)), "params")
+accept("coach", "MANCHESTER_BENCHMARK", lambda: rs.coach(BENCH))
 
 # ---------------------------------------------------------------------- 2. track, grids, velocities
 for _label, _v in BAD_NUMBERS:
@@ -429,13 +429,13 @@ class _NotController:
     pass
 
 
-refuse("close_loop", "plant=None", lambda: rs.close_loop(None, SKY), "model")
-refuse("close_loop", "plant=VehicleParams", lambda: rs.close_loop(MK3, SKY), "model")
+refuse("close_loop", "system=None", lambda: rs.close_loop(None, SKY), "system")
+refuse("close_loop", "system=VehicleParams", lambda: rs.close_loop(MK3, SKY), "system")
 refuse("close_loop", "controller=None", lambda: rs.close_loop(QC, None), "controller")
 refuse("close_loop", "controller=object()", lambda: rs.close_loop(QC, _NotController()), "controller")
 refuse("close_loop", "controller=30000.0", lambda: rs.close_loop(QC, 30000.0), "controller")
 refuse("close_loop", "controller=LinearModel (quarter car)", lambda: rs.close_loop(QC, QC), "controller")
-refuse("close_loop", "ModalSkyhook on a quarter car", lambda: rs.close_loop(QC, MSKY), ("controller", "model"))
+refuse("close_loop", "ModalSkyhook on a quarter car", lambda: rs.close_loop(QC, MSKY), ("controller", "system"))
 accept("close_loop", "Skyhook on a side view (one per end)", lambda: rs.stationary_rms(rs.close_loop(SV, SKY), TRACK))
 refuse(
     "close_loop", "unstable Skyhook c=1e8 fc=0.1", lambda: rs.close_loop(QC, rs.Skyhook(1e8)), ("controller", "c_sky")
@@ -981,9 +981,9 @@ refuse("stability_limit", "params=CoachParams", lambda: SL(COACH, lambda c: rs.M
 MD = rs.modes
 accept("modes", "quarter car", lambda: MD(QC))
 accept("modes", "coach closed loop", lambda: MD(CLC))
-refuse("modes", "None", lambda: MD(None), "model")
-refuse("modes", "VehicleParams", lambda: MD(MK3), "model")
-refuse("modes", "numpy matrix", lambda: MD(QC.A), "model")
+refuse("modes", "None", lambda: MD(None), "system")
+refuse("modes", "VehicleParams", lambda: MD(MK3), "system")
+refuse("modes", "numpy matrix", lambda: MD(QC.A), "system")
 refuse("modes", "model with NaN in A", lambda: MD(dataclasses.replace(QC, A=np.where(QC.A != 0, NAN, 0.0))), "A")
 
 FR = rs.frequency_response
@@ -1004,16 +1004,19 @@ for _label, _v in (
 refuse("frequency_response", "unknown output", lambda: FR(QC, "zdd_x", "zd_t", 1.0), ("output", "zdd_x"), "zdd_x")
 refuse("frequency_response", "unknown source", lambda: FR(QC, "zdd_v", "zd_x", 1.0), ("source", "zd_x"), "zd_x")
 refuse("frequency_response", "source=None", lambda: FR(QC, "zdd_v", None, 1.0), "source", None)
-refuse("frequency_response", "model=None", lambda: FR(None, "zdd_v", "zd_t", 1.0), "model")
+refuse("frequency_response", "system=None", lambda: FR(None, "zdd_v", "zd_t", 1.0), "system")
 accept("frequency_response", "f_hz=1e-300 (> 0), output z_v", lambda: FR(QC, "z_v", "zd_t", 1e-300))
 
 TR = rs.track_response
-accept("track_response", "side view at 31 m/s", lambda: TR(SV, "zdd_c", np.array([0.5, 1.0]), 31.0))
-accept("track_response", "quarter car (one wheelset)", lambda: TR(QC, "zdd_v", 1.0, 31.0))
+accept("track_response", "side view at 31 m/s", lambda: TR(SV, TRACK, "zdd_c", np.array([0.5, 1.0])))
+accept("track_response", "quarter car (one wheelset)", lambda: TR(QC, TRACK, "zdd_v", 1.0))
 for _label, _v in (("0", 0.0), ("-31", -31.0), ("NaN", NAN), ("None", None), ("'31'", "31"), ("1e6", 1e6)):
-    refuse("track_response", f"speed={_label}", (lambda v=_v: TR(SV, "zdd_c", 1.0, v)), "speed", _v)
+    refuse(
+        "track_response", f"speed={_label}", (lambda v=_v: TR(SV, rs.RandomTrack(2.5e-7, v), "zdd_c", 1.0)), "speed", _v
+    )
+refuse("track_response", "track=31.0 (a bare speed)", lambda: TR(SV, 31.0, "zdd_c", 1.0), "track", 31.0)
 for _label, _v in (("0", 0.0), ("NaN", NAN), ("-2", -2.0)):
-    refuse("track_response", f"f_hz={_label}", (lambda v=_v: TR(SV, "zdd_c", v, 31.0)), "f_hz", _v)
+    refuse("track_response", f"f_hz={_label}", (lambda v=_v: TR(SV, TRACK, "zdd_c", v)), "f_hz", _v)
 refuse("track_response", "unknown output", lambda: TR(SV, "zdd_v", 1.0, 31.0), ("output", "zdd_v"), "zdd_v")
 
 OP = rs.output_psd
@@ -1033,7 +1036,7 @@ accept("interconnect", "quarter car + skyhook", lambda: IC(QC, _SKY_R))
 accept("series", "quarter car then weighting-filter block (via weighted_system)", lambda: rs.weighted_system(QC, "Wk"))
 refuse("series", "second feeds back into first (QC, skyhook)", lambda: SE(QC, _SKY_R), "second")
 refuse("feedback", "controller=Skyhook (not a LinearModel)", lambda: FB(QC, SKY), "controller")
-refuse("feedback", "plant=None", lambda: FB(None, _SKY_R), "plant")
+refuse("feedback", "system=None", lambda: FB(None, _SKY_R), "system")
 refuse("feedback", "plant driven by nothing (QC, QC)", lambda: FB(QC, QC), "controller")
 refuse("feedback", "coach plant with quarter-car skyhook realisation", lambda: FB(SV, _SKY_R), "controller")
 refuse("interconnect", "no systems", lambda: IC(), "systems")
@@ -2057,7 +2060,7 @@ accept(
 refuse("LQG", "noise=(1e-4, 1e-6) tuple", lambda: rs.LQG(MK3, TRACK, 1e6, noise=(1e-4, 1e-6)), "noise")
 refuse("LQG", "params=CoachParams", lambda: rs.LQG(COACH, TRACK, 1e6), "params")
 refuse("LQG", "track=None", lambda: rs.LQG(MK3, None, 1e6), "track")
-refuse("LQG", "LQG on a side view", lambda: rs.close_loop(SV, rs.LQG(MK3, TRACK, 1e6)), ("controller", "model"))
+refuse("LQG", "LQG on a side view", lambda: rs.close_loop(SV, rs.LQG(MK3, TRACK, 1e6)), ("controller", "system"))
 
 for _f in ("acc", "defl"):
     for _label, _v in BAD_NUMBERS:
@@ -2209,13 +2212,13 @@ accept(
     lambda: MG(QC, rs.Skyhook(0.0)),
     nan_ok=("gain_up", "gain_down", "phase_deg", "crossover_hz", "delay_s"),
 )
-refuse("margins", "ModalSkyhook on a side view (two actuators)", lambda: MG(SV, MSKY), ("controller", "model"))
-refuse("margins", "Skyhook on a side view", lambda: MG(SV, SKY), ("controller", "model"))
-refuse("margins", "ModalSkyhook on a quarter car", lambda: MG(QC, MSKY), ("controller", "model"))
+refuse("margins", "ModalSkyhook on a side view (two actuators)", lambda: MG(SV, MSKY), ("controller", "system"))
+refuse("margins", "Skyhook on a side view", lambda: MG(SV, SKY), ("controller", "system"))
+refuse("margins", "ModalSkyhook on a quarter car", lambda: MG(QC, MSKY), ("controller", "system"))
 refuse("margins", "unstable Skyhook(1e8)", lambda: MG(QC, rs.Skyhook(1e8)), ("controller", "c_sky"))
 refuse("margins", "controller=None", lambda: MG(QC, None), "controller", None)
-refuse("margins", "model=VehicleParams", lambda: MG(MK3, SKY), "model")
-refuse("margins", "model=closed loop (no actuator input)", lambda: MG(CL, SKY), "model")
+refuse("margins", "system=VehicleParams", lambda: MG(MK3, SKY), "system")
+refuse("margins", "system=closed loop (no actuator input)", lambda: MG(CL, SKY), "system")
 
 PE = rs.parameter_errors
 accept("parameter_errors", "Skyhook defaults", lambda: PE(MK3, SKY, TRACK), nan_ok=("acc", "defl", "force"))
@@ -2304,7 +2307,7 @@ refuse("geometric_filters", "params=VehicleParams", lambda: GF(MK3, 1.0, 31.0), 
 DS = rs.delay_step
 accept("delay_step", "side view 31 m/s 1e-3", lambda: DS(SV, 31.0, 1e-3))
 accept("delay_step", "side view 0.5 m/s 1e-3", lambda: DS(SV, 0.5, 1e-3))
-accept("delay_step", "benchmark coach at 0.1 m/s", lambda: DS(rs.side_view(BENCH), 0.1, 1e-3))
+accept("delay_step", "benchmark coach at 0.1 m/s", lambda: DS(rs.coach(BENCH), 0.1, 1e-3))
 for _label, _v in (("0", 0.0), ("-31", -31.0), ("NaN", NAN), ("inf", INF), ("'31'", "31")):
     refuse("delay_step", f"speed={_label}", (lambda v=_v: DS(SV, v, 1e-3)), "speed", _v)
 for _label, _v in (("0", 0.0), ("-1e-3", -1e-3), ("NaN", NAN), ("inf", INF)):
@@ -2314,7 +2317,7 @@ refuse("delay_step", "system=quarter car", lambda: DS(QC, 31.0, 1e-3), "system")
 refuse(
     "delay_step",
     "spacing to 1e-7 m (l=8.0000001)",
-    lambda: DS(rs.side_view(COACH.replace(l=8.0000001)), 31.0, 1e-3),
+    lambda: DS(rs.coach(COACH.replace(l=8.0000001)), 31.0, 1e-3),
     ("l", "spacing"),
 )
 
@@ -2360,9 +2363,10 @@ RP = rs.rms_from_psd
 accept("rms_from_psd", "quarter car zdd_v", lambda: RP(QC, TRACK, "zdd_v"))
 accept("rms_from_psd", "side view zdd_c", lambda: RP(SV, TRACK, "zdd_c"))
 accept("rms_from_psd", "closed loop f_act", lambda: RP(CL, TRACK, "f_act"))
-refuse("rms_from_psd", "unknown output", lambda: RP(QC, TRACK, "acc"), ("output", "acc"), "acc")
+refuse("rms_from_psd", "unknown output", lambda: RP(QC, TRACK, "acc"), ("outputs", "acc"), "acc")
 refuse("rms_from_psd", "output z_v (no stationary value)", lambda: RP(QC, TRACK, "z_v"), ("output", "z_v"), "z_v")
-refuse("rms_from_psd", "output=('zdd_v',) tuple", lambda: RP(QC, TRACK, ("zdd_v",)), "output")
+accept("rms_from_psd", "outputs=('zdd_v', 'defl') tuple", lambda: RP(QC, TRACK, ("zdd_v", "defl")))
+refuse("rms_from_psd", "outputs=() empty", lambda: RP(QC, TRACK, ()), "outputs")
 refuse("rms_from_psd", "lift NaN", lambda: RP(QC, TRACK, "zdd_v", lift=np.full(len(QC.states), NAN)), "lift")
 refuse("rms_from_psd", "track=None", lambda: RP(QC, None, "zdd_v"), "track")
 refuse("rms_from_psd", "unstable system", lambda: RP(dataclasses.replace(QC, A=-QC.A), TRACK, "zdd_v"), "system")
@@ -2586,7 +2590,7 @@ refuse(
     ("z", "rms"),
 )
 refuse("ComfortSeries", "window=0 (construct)", lambda: dataclasses.replace(_CSZ, window=0.0), "window", 0.0)
-refuse("Mode", "modes() output fed as model", lambda: rs.modes(rs.modes(QC)), "model")
+refuse("Mode", "modes() output fed as system", lambda: rs.modes(rs.modes(QC)), "system")
 accept(
     "NotStableError",
     "is a ValueError subclass",

@@ -28,7 +28,7 @@ def main() -> None:
     _modes("quarter car, skyhook 300 kN s/m with a 5 Hz actuator",
            rs.close_loop(quarter, rs.Skyhook(300e3, 0.1, 0.7, actuator_hz=5.0)))
     for name, params in (("MK III coach", rs.MK3_COACH), ("Manchester coach", rs.MANCHESTER_BENCHMARK)):
-        plant = rs.side_view(params)
+        plant = rs.coach(params)
         _modes(name, plant)
         _modes(f"{name}, local skyhook", rs.close_loop(plant, rs.Skyhook(30e3)))
         _modes(f"{name}, modal skyhook", rs.close_loop(plant, rs.ModalSkyhook(30e3, 30e3 * params.l ** 2,

@@ -11,7 +11,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from railsusp_nb import (MANCHESTER_BENCHMARK, MK3, MK3_COACH, ModalSkyhook, RandomTrack, Skyhook, close_loop,
-                         frequency_response, modes, output_psd, quarter_car, side_view, weighted_system)
+                         coach, frequency_response, modes, output_psd, quarter_car, weighted_system)
 
 TRACK = RandomTrack(2.5e-7, 31.0)
 
@@ -92,7 +92,7 @@ def test_a_controller_block_on_its_own_has_modes_and_an_empty_block_has_none():
 @pytest.mark.parametrize("bad", ["model", None, np.eye(2), MK3, Skyhook(30e3)])
 def test_modes_refuses_what_is_not_a_model(bad):
     """modes given the wrong kind of object is a TypeError naming the parameter, not an AttributeError."""
-    with pytest.raises(TypeError, match="(?s)model = .* valid: a LinearModel"):
+    with pytest.raises(TypeError, match="(?s)system = .* valid: a LinearModel"):
         modes(bad)
 
 
@@ -218,17 +218,17 @@ def _eigenvector(model, eigenvalue):
 
 @COACHES
 def test_the_bogies_share_each_of_their_modes_and_it_is_named_by_its_shape(params):
-    coach = side_view(params)
-    found = modes(coach)
+    system = coach(params)
+    found = modes(system)
     # every eigenvalue once: the rails' zeros and the rest (pairs once)
     listed = [m.eigenvalue for m in found] + [m.eigenvalue.conjugate() for m in found if m.oscillatory]
-    expected = np.linalg.eigvals(coach.A)
+    expected = np.linalg.eigvals(system.A)
     assert len(listed) == expected.size
     # matched one to one (a double eigenvalue twice): each listed value to an unused computed one
     unused = list(expected)
     for lam in listed:
         k = int(np.argmin(np.abs(np.array(unused) - lam)))
-        assert abs(unused.pop(k) - lam) <= 1e-9 * np.abs(coach.A).max()
+        assert abs(unused.pop(k) - lam) <= 1e-9 * np.abs(system.A).max()
     bogie = [m for m in found if m.owner in ("z_b1+z_b2", "th_b1+th_b2")]
     assert sorted((m.owner, m.shape) for m in bogie) == [("th_b1+th_b2", "anti-phase"), ("th_b1+th_b2", "in phase"),
                                                          ("z_b1+z_b2", "anti-phase"), ("z_b1+z_b2", "in phase")]
@@ -243,8 +243,8 @@ def test_the_bogies_share_each_of_their_modes_and_it_is_named_by_its_shape(param
     # combination is an eigenvector, so it is read from the split's own eigenvector by the sign of its ends)
     for m in bogie:
         if m.owner == "z_b1+z_b2":
-            v = _eigenvector(coach, m.eigenvalue)
-            ratio = v[coach.state_index("z_b2")] / v[coach.state_index("z_b1")]
+            v = _eigenvector(system, m.eigenvalue)
+            ratio = v[system.state_index("z_b2")] / v[system.state_index("z_b1")]
             assert ratio.real == pytest.approx(1.0 if m.shape == "in phase" else -1.0, rel=1e-6)
     # the in-phase bogie bounce couples to the body's bounce, the anti-phase one to its pitch
     for m in bogie:
@@ -254,7 +254,7 @@ def test_the_bogies_share_each_of_their_modes_and_it_is_named_by_its_shape(param
 
 @COACHES
 def test_the_body_modes_keep_their_own_names(params):
-    found = modes(side_view(params))
+    found = modes(coach(params))
     owners = [m.owner for m in found if m.kind != "rigid"]
     assert owners.count("z_c") == 1 and owners.count("th_c") == 1
     assert all(m.shape is None for m in found if m.owner in ("z_c", "th_c"))
@@ -264,7 +264,7 @@ def test_the_body_modes_keep_their_own_names(params):
 def test_a_double_eigenvalue_is_listed_in_the_owners_order_in_phase_first():
     """The MK III coach's two bogies pitch at one frequency (a double eigenvalue: nothing couples their pitch to the
     rest): in phase and anti-phase, in that order, whatever the round-off of the two computed frequencies."""
-    found = modes(side_view(MK3_COACH))
+    found = modes(coach(MK3_COACH))
     pitch = [m for m in found if m.owner == "th_b1+th_b2"]
     assert [m.shape for m in pitch] == ["in phase", "anti-phase"]
     assert pitch[0].natural_hz == pytest.approx(pitch[1].natural_hz, rel=1e-12)
@@ -275,7 +275,7 @@ def test_a_double_eigenvalue_is_listed_in_the_owners_order_in_phase_first():
                                         ModalSkyhook(3e4, 1e6), ModalSkyhook(3e4, 1e6, fc=None, actuator_hz=3.0)],
                          ids=["local", "local ideal", "local lag", "modal", "modal ideal lag"])
 def test_a_symmetric_controller_keeps_the_coach_symmetric_and_its_modes_named_by_shape(controller):
-    loop = close_loop(side_view(MK3_COACH), controller)
+    loop = close_loop(coach(MK3_COACH), controller)
     assert set(loop.states) <= set(loop.mirror)
     found = modes(loop)
     for m in found:
@@ -290,11 +290,11 @@ def test_a_symmetric_controller_keeps_the_coach_symmetric_and_its_modes_named_by
 
 def test_a_coach_that_is_not_symmetric_is_named_owner_by_owner():
     """A mirror the matrices do not obey is not used: each mode goes to one owner, as on any other model."""
-    coach = side_view(MK3_COACH)
-    A = coach.A.copy()
-    k = coach.state_index("zd_b2")
+    system = coach(MK3_COACH)
+    A = system.A.copy()
+    k = system.state_index("zd_b2")
     A[k] *= 1.5                                       # the rear bogie made lighter: front and rear differ
-    lopsided = dataclasses.replace(coach, A=A)
+    lopsided = dataclasses.replace(system, A=A)
     found = modes(lopsided)
     assert all(m.shape is None and "+" not in m.owner for m in found)
     bounce = sorted((m for m in found if m.owner in ("z_b1", "z_b2")), key=lambda m: m.natural_hz)
@@ -306,9 +306,9 @@ def test_a_coach_that_is_not_symmetric_is_named_owner_by_owner():
                                              ({"z_c": ("z_c", 2)}, "mirror maps 'z_c'"),
                                              ({"z_b1": ("z_b2", 1), "z_b2": ("z_b1", -1)}, "back to")])
 def test_a_model_refuses_a_mirror_that_is_no_reflection(mirror, message):
-    coach = side_view(MK3_COACH)
+    system = coach(MK3_COACH)
     with pytest.raises(ValueError, match=message):
-        dataclasses.replace(coach, mirror=mirror)
+        dataclasses.replace(system, mirror=mirror)
 
 
 # --- frequency response and PSD --------------------------------------------------------------------------------
@@ -353,7 +353,7 @@ def test_frequency_response_refuses_unknown_names_and_wrong_types():
         frequency_response(model, "zddd_b", "zd_t", np.ones(1))
     with pytest.raises(TypeError, match="f_hz"):
         frequency_response(model, "zdd_v", "zd_t", "1 Hz")
-    with pytest.raises(TypeError, match="model"):
+    with pytest.raises(TypeError, match="system"):
         frequency_response(MK3, "zdd_v", "zd_t", 1.0)
 
 

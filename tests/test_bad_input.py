@@ -134,7 +134,7 @@ def test_a_slow_coach_needs_a_horizon_that_reaches_its_rear_wheelset():
 def test_one_wheelset_is_a_vehicle_without_delays():
     quarter = rs.quarter_car(rs.MK3)
     f = np.array([0.5, 1.0, 5.0])
-    np.testing.assert_allclose(rs.track_response(quarter, "zdd_v", f, 31.0),
+    np.testing.assert_allclose(rs.track_response(quarter, rs.RandomTrack(2.5e-7, 31.0), "zdd_v", f),
                                rs.frequency_response(quarter, "zdd_v", "zd_t", f), rtol=1e-14)
     assert delay_step(quarter, 31.0, 1e-3) == 1e-3
 
@@ -167,7 +167,7 @@ def test_interconnections_name_the_blocks_that_clash():
 def test_the_pade_lesson_refuses_a_band_or_grid_it_cannot_integrate(kwargs, name):
     """A band above the frequency grid gave a band error of NaN (an integral over no points)."""
     with pytest.raises(ValueError, match=rf"{name} = |{name} has"):
-        rs.pade_lesson(rs.side_view(rs.MK3_COACH), TRACK, **kwargs)
+        rs.pade_lesson(rs.coach(rs.MK3_COACH), TRACK, **kwargs)
 
 
 @pytest.mark.parametrize("rate", [math.nan, math.inf])

@@ -258,7 +258,7 @@ def test_lqg_recovery_out_of_range_is_refused():
 # ------------------------------------------------------------------------------------------------ 3. margins
 @pytest.mark.parametrize("controller", [MODAL, SKY])
 def test_margins_of_a_side_view_name_the_one_actuator_loop(controller):
-    message = _refused(lambda: rs.margins(rs.side_view(rs.MK3_COACH), controller), ValueError, "model has the inputs",
+    message = _refused(lambda: rs.margins(rs.coach(rs.MK3_COACH), controller), ValueError, "system has the inputs",
                        "('f_act_front', 'f_act_rear')", "one actuator loop", "valid", "quarter_car")
     assert "close it around a coach" not in message and "tuple.index" not in message
 
@@ -270,7 +270,7 @@ def test_margins_of_a_modal_skyhook_on_the_quarter_car_name_the_controller():
 
 def test_margins_of_a_closed_loop_ask_for_the_open_loop_plant():
     closed = rs.close_loop(PLANT, SKY)
-    message = _refused(lambda: rs.margins(closed, SKY), ValueError, "model has no inputs", "already a closed loop",
+    message = _refused(lambda: rs.margins(closed, SKY), ValueError, "system has no inputs", "already a closed loop",
                        "valid: the open-loop plant")
     assert "two blocks" not in message
 
@@ -380,8 +380,8 @@ def test_sensor_noise_tools_name_a_foreign_controller_or_plant():
     _refused(lambda: rs.noisy_ride_quality(rs.MK3, MODAL, TRACK), ValueError, "controller = ModalSkyhook(", "valid")
     _refused(lambda: rs.noisy_ride_quality(rs.MK3, rs.Skyhook(1e8), TRACK), rs.NotStableError,
              "controller = Skyhook(c_sky=100000000.0", "valid")
-    _refused(lambda: rs.with_sensor_noise(rs.side_view(rs.MK3_COACH), SKY, ("zdd_v",)), ValueError,
-             "model has 4 track inputs", "valid: the quarter car")
+    _refused(lambda: rs.with_sensor_noise(rs.coach(rs.MK3_COACH), SKY, ("zdd_v",)), ValueError,
+             "system has 4 track inputs", "valid: the quarter car")
     _refused(lambda: rs.with_sensor_noise(PLANT, MODAL, ("zdd_v",)), ValueError, "controller = ModalSkyhook(",
              "valid")
 

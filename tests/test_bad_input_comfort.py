@@ -49,7 +49,7 @@ def test_a_model_output_that_is_not_an_acceleration_is_refused(call, output):
 
 def test_an_angular_acceleration_is_named_as_one():
     with pytest.raises(ValueError, match=r"output = 'thdd_c' is not a linear acceleration \(an angular accel"):
-        rs.weighted_system(rs.side_view(rs.MK3_COACH), "Wb", "thdd_c")
+        rs.weighted_system(rs.coach(rs.MK3_COACH), "Wb", "thdd_c")
 
 
 def test_a_responses_output_that_is_not_an_acceleration_is_refused(ride):
@@ -62,7 +62,7 @@ def test_a_responses_output_that_is_not_an_acceleration_is_refused(ride):
 
 def test_accelerations_are_still_weighted(ride):
     assert rs.sperling_index(QC, TRACK) > 0 and rs.weighted_rms(QC, TRACK, "Wb", "zdd_b") > 0
-    coach = rs.side_view(rs.MK3_COACH)
+    coach = rs.coach(rs.MK3_COACH)
     assert rs.sperling_index(coach, TRACK, "zdd_front") > 0
     assert "zdd_v_Wb_Wd" in rs.weighted_system(rs.weighted_system(QC, "Wb"), "Wd", "zdd_v_Wb").outputs
 

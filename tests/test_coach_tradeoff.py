@@ -29,7 +29,7 @@ def _independent(c_bounce: float, c_pitch: float, sigmas: float = 3.0) -> tuple[
     """(worst-end acceleration, larger r.m.s. deflection, worst excursion) of one modal design, from
     stationary_rms of the closed loop and the gradient entry, without the package's criterion code."""
     controller = None if c_bounce is None else rs.ModalSkyhook(c_bounce, c_pitch, fc=0.1, zeta=0.7)
-    plant = rs.side_view(COACH)
+    plant = rs.coach(COACH)
     loop = plant if controller is None else rs.close_loop(plant, controller)
     rms = rs.stationary_rms(loop, TRACK, ("zdd_front", "zdd_rear", "defl_front", "defl_rear"))
     entry = rs.gradient_entry(COACH, controller, TRACK, transition=ENTRY)

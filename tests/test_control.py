@@ -114,7 +114,7 @@ def test_closed_loop_keeps_the_model_interface():
     np.testing.assert_allclose(closed.A @ closed.lift, 0.0, atol=1e-9)    # lifting with the rail: an equilibrium
     with pytest.raises(TypeError, match="controller"):
         close_loop(quarter_car(MK3), 30e3)
-    with pytest.raises(TypeError, match="model"):
+    with pytest.raises(TypeError, match="system"):
         close_loop(MK3, Skyhook(30e3))
 
 

@@ -17,28 +17,28 @@ RIDE = ("zdd_c", "zdd_front", "zdd_rear", "defl_front", "defl_rear")
 
 
 def _system(params, controller=None):
-    plant = rs.side_view(params)
+    plant = rs.coach(params)
     return plant if controller is None else rs.close_loop(plant, controller)
 
 
 # --- geometry ----------------------------------------------------------------------------------------------------
 
 def test_delays_are_the_distances_behind_the_leading_wheelset_over_the_speed():
-    tau = wheelset_delays(rs.side_view(rs.MK3_COACH), 31.0)
+    tau = wheelset_delays(rs.coach(rs.MK3_COACH), 31.0)
     # one closed formula two ways, in IEEE arithmetic alone (no BLAS: the same bits on every CPU): x = l ± a rounds
     # twice (1.3 and the sum), x_1 − x_2 = 2.6 cancels 9.3 against 6.7 (errors 18.6 u over 2.6: 7.2 u), then the
     # division and the reference's literal and division: at most 10.2 u = 1.13e-15 (u = 2^-53)
     np.testing.assert_allclose(tau, np.array([0.0, 2.6, 16.0, 18.6]) / 31.0, rtol=1.2e-15)
     with pytest.raises(ValueError, match="speed"):
-        wheelset_delays(rs.side_view(rs.MK3_COACH), 0.0)
+        wheelset_delays(rs.coach(rs.MK3_COACH), 0.0)
     with pytest.raises(ValueError, match="no wheelset positions"):
-        wheelset_delays(dataclasses.replace(rs.side_view(rs.MK3_COACH), positions={}), 31.0)
+        wheelset_delays(dataclasses.replace(rs.coach(rs.MK3_COACH), positions={}), 31.0)
 
 
 @pytest.mark.parametrize("params", [rs.MK3_COACH, rs.MANCHESTER_BENCHMARK], ids=["MK3", "Manchester"])
 @pytest.mark.parametrize("speed", [20.0, 31.0, 55.0, 70.0])
 def test_delay_step_makes_every_delay_a_whole_number_of_samples(params, speed):
-    system = rs.side_view(params)
+    system = rs.coach(params)
     dt = delay_step(system, speed, 1e-3)
     assert 0.5e-3 < dt <= 1e-3
     shifts = whole_sample_shifts(wheelset_delays(system, speed), dt)
@@ -92,7 +92,7 @@ def test_closed_form_and_frequency_domain_quadrature_agree(params, controller, t
 def test_rms_from_psd_is_the_quadrature_for_a_coach():
     system = _system(rs.MK3_COACH, rs.Skyhook(30e3))
     exact = rs.stationary_rms(system, TRACK31, "zdd_rear")["zdd_rear"]
-    assert rs.rms_from_psd(system, TRACK31, "zdd_rear") == pytest.approx(exact, rel=1e-6)
+    assert rs.rms_from_psd(system, TRACK31, "zdd_rear")["zdd_rear"] == pytest.approx(exact, rel=1e-6)
     with pytest.raises(ValueError, match="random walk"):
         rs.rms_from_psd(system, TRACK31, "z_c")
 
@@ -108,7 +108,7 @@ def test_output_psd_of_a_coach_is_the_delayed_sum_of_its_wheelsets():
     w = 2 * np.pi * f
     relative = transfer(sp, *exact_factors(tau, w), w)
     for k, name in enumerate(RIDE):
-        absolute = rs.track_response(system, name, f, 31.0)
+        absolute = rs.track_response(system, TRACK31, name, f)
         # 1e-9 of the peak: the absolute form cancels the wheelsets' 1/f terms at low frequency
         assert np.abs(absolute - relative[k]).max() <= 1e-9 * np.abs(relative[k]).max(), name
         np.testing.assert_allclose(rs.output_psd(system, TRACK31, name, f), np.abs(absolute) ** 2 *
@@ -116,7 +116,7 @@ def test_output_psd_of_a_coach_is_the_delayed_sum_of_its_wheelsets():
 
 
 def test_van_loan_integral_of_an_interval_is_the_difference_of_two_lyapunov_solutions():
-    form = delayed_relative(rs.side_view(rs.MK3_COACH))
+    form = delayed_relative(rs.coach(rs.MK3_COACH))
     A, n = form.A, form.A.shape[0]
     u = form.g[:, 0] - form.e
     span = 0.05     # short: the Van Loan block holds e^{-A span}, which grows with the fast modes
@@ -131,7 +131,7 @@ def test_van_loan_integral_of_an_interval_is_the_difference_of_two_lyapunov_solu
 
 
 def test_each_wheelset_alone_has_a_pole_at_zero_but_the_four_together_have_a_finite_variance():
-    model = rs.side_view(rs.MK3_COACH)
+    model = rs.coach(rs.MK3_COACH)
     assert np.sum(np.abs(np.linalg.eigvals(model.A)) < 1e-9 * np.abs(model.A).max()) == 4
     with pytest.raises(ValueError, match="one track velocity integrated by one track state"):
         rs.track_relative(model)        # the one-wheelset coordinates leave three integrators: not stable
@@ -139,7 +139,7 @@ def test_each_wheelset_alone_has_a_pole_at_zero_but_the_four_together_have_a_fin
 
 
 def test_outputs_without_a_stationary_rms_are_refused_with_the_reason():
-    model = rs.side_view(rs.MK3_COACH)
+    model = rs.coach(rs.MK3_COACH)
     with pytest.raises(ValueError, match="random walk"):
         rs.stationary_rms(model, TRACK31, "z_c")
     with pytest.raises(ValueError, match="lift applies to a system on one wheelset"):
@@ -158,7 +158,7 @@ def test_outputs_without_a_stationary_rms_are_refused_with_the_reason():
 
 
 def test_an_unstable_loop_around_the_coach_is_refused():
-    plant = rs.side_view(rs.MK3_COACH)
+    plant = rs.coach(rs.MK3_COACH)
     # positive velocity feedback at both ends, far beyond the passive damping: a negative skyhook
     pushing = rs.LinearModel(A=np.zeros((0, 0)), B=np.zeros((0, 2)), G=np.zeros((0, 0)), C=np.zeros((2, 0)),
                              D=np.diag([4e5, 4e5]), H=np.zeros((2, 0)), states=(), inputs=("zd_front", "zd_rear"),
@@ -200,7 +200,7 @@ def test_with_all_delays_zero_the_mk3_coach_is_the_quarter_car(controller):
 
 def test_the_closed_form_at_zero_delay_is_one_lyapunov_solution():
     """With every delay 0 there is no interval: Q is the outer product of the impulse's jump alone."""
-    form = delayed_relative(rs.side_view(rs.MK3_COACH))
+    form = delayed_relative(rs.coach(rs.MK3_COACH))
     rows = np.array([0, 1])
     Q, cross = impulse_terms(form, np.zeros(4), rows)
     jump = form.g.sum(axis=1) - form.e

@@ -13,7 +13,7 @@ from hypothesis import strategies as st
 from railsusp_nb import MK3, ROLES, VehicleParams, quarter_car
 from railsusp_nb.core.vehicle import RANGES
 from railsusp_nb.symbolic import derive, errata
-from railsusp_nb.symbolic.network import SIDE_VIEW, Body, Damper, Mirror, Network, Node, Output, Spring, Track
+from railsusp_nb.symbolic.network import COACH, Body, Damper, Mirror, Network, Node, Output, Spring, Track
 
 
 def hand_derived(p: VehicleParams):
@@ -210,7 +210,7 @@ def test_printed_roughness_exponent_is_unphysical():
 
 def test_a_long_equation_set_on_lines_is_the_same_equation():
     """The aligned lines of the side view's pitch equation, their layout removed, are its one-line LaTeX."""
-    pitch = derive.equations_of_motion(SIDE_VIEW)[1]
+    pitch = derive.equations_of_motion(COACH)[1]
     lines = derive.latex(pitch, terms_per_line=2)
     assert lines.startswith(r"\begin{aligned}") and lines.count(r"\\") == 2      # six terms, three lines
 
@@ -232,7 +232,7 @@ def test_display_names_of_the_coach_coordinates():
 
 
 def test_the_side_view_mirror_is_proven_and_carried_to_every_signal():
-    model = derive.state_space(SIDE_VIEW)
+    model = derive.state_space(COACH)
     assert set(model.mirror) == set(model.states) | set(model.inputs) | set(model.disturbances) | set(model.outputs)
     assert model.mirror["th_c"] == ("th_c", -1) and model.mirror["thd_b1"] == ("thd_b2", -1)
     assert model.mirror["zdd_front"] == ("zdd_rear", 1) and model.mirror["defl_p1"] == ("defl_p4", 1)

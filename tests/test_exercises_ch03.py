@@ -40,7 +40,7 @@ def test_the_lyapunov_answer_is_scipy_s_and_the_psd_integral_s():
     P = solve_continuous_lyapunov(model.A[np.ix_(keep, keep)], -TRACK.intensity * np.outer(g, g))
     c = model.C[model.output_index("zdd_v"), keep]
     by_hand = 100 * np.sqrt(c @ P @ c) / rs.G_STANDARD
-    by_psd = 100 * rs.rms_from_psd(model, TRACK, "zdd_v") / rs.G_STANDARD
+    by_psd = 100 * rs.rms_from_psd(model, TRACK, "zdd_v")["zdd_v"] / rs.G_STANDARD
     assert ch03.passive_acc() == pytest.approx(by_hand, rel=1e-9)
     assert ch03.passive_acc() == pytest.approx(by_psd, rel=1e-9)
     assert "r.m.s. body acceleration 1.2013 %g" in printed(NOTEBOOK, "ex-3-3-solution")

@@ -19,7 +19,7 @@ def test_04_1_the_body_relative_to_the_rail_by_a_psd_integral():
     ratio = EXERCISES["04.1"].expected()
     closed = rs.close_loop(PLANT, rs.Skyhook(30e3, 0.1, 0.7))
     # independent method: the PSD integral (adaptive quadrature), not the Lyapunov equation
-    by_psd = rs.rms_from_psd(PLANT, TRACK, "z_vt") / rs.rms_from_psd(closed, TRACK, "z_vt")
+    by_psd = rs.rms_from_psd(PLANT, TRACK, "z_vt")["z_vt"] / rs.rms_from_psd(closed, TRACK, "z_vt")["z_vt"]
     assert ratio == pytest.approx(by_psd, rel=1e-6)      # quadrature's tolerance, far below the 0.5 % asked for
     assert ratio > 1.0                                    # the skyhook holds the body closer to the rail
 

@@ -26,7 +26,7 @@ def test_8_2_is_the_manchester_body_pitch_mode():
 def test_8_3_the_first_bounce_zero_meets_the_bounce_mode_at_a_slow_trains_speed():
     check_verdicts("08.3", 31.0)
     speed = EXERCISES["08.3"].expected()
-    bounce = next(m for m in rs.modes(rs.side_view(rs.MK3_COACH)) if m.owner == "z_c").natural_hz
+    bounce = next(m for m in rs.modes(rs.coach(rs.MK3_COACH)) if m.owner == "z_c").natural_hz
     assert speed / (4 * rs.MK3_COACH.l) == pytest.approx(bounce, rel=1e-12)
     assert float(rs.geometric_filters(rs.MK3_COACH, bounce, speed)[0]) < 1e-12
     assert f"right — {speed:.4g} m/s" in printed(NOTEBOOK, "ex-8-3-solution")

@@ -252,12 +252,12 @@ def test_series_and_feedback_check_the_shape_the_caller_meant():
         series(plant, law)
     with pytest.raises(ValueError, match="nothing to connect"):
         series(_block("a", (), ("ya",)), _block("b", ("u",), ("yb",)))
-    with pytest.raises(ValueError, match="does not drive the plant's input"):
+    with pytest.raises(ValueError, match="does not drive the system's input"):
         feedback(plant, _block("k", ("zd_v",), ("g",), role="controller"))
     with pytest.raises(ValueError, match="measures \\['nope'\\]"):
         feedback(plant, _block("k", ("nope",), ("f_act",), role="controller"))
     for call, name in ((lambda: series("a", law), "first"), (lambda: series(plant, None), "second"),
-                       (lambda: feedback(MK3, law), "plant"), (lambda: feedback(plant, Skyhook(3e4)), "controller")):
+                       (lambda: feedback(MK3, law), "system"), (lambda: feedback(plant, Skyhook(3e4)), "controller")):
         with pytest.raises(TypeError, match=name):
             call()
 

@@ -38,7 +38,7 @@ def test_the_realisation_factors_and_the_delay_agree_where_they_must(order):
 
 def test_the_pade_model_is_solved_exactly():
     """Its Lyapunov variance against the trapezoidal integral of its own (rational, non-oscillating) spectrum."""
-    system = rs.side_view(rs.MK3_COACH)
+    system = rs.coach(rs.MK3_COACH)
     rows = np.array([system.output_index("zdd_c")])
     form, tau = delayed_relative(system), wheelset_delays(system, TRACK.speed)
     w = np.linspace(1e-4, 3000.0, 600001)
@@ -49,9 +49,9 @@ def test_the_pade_model_is_solved_exactly():
 
 
 def test_the_lesson_pade_misses_the_ends_even_at_order_eight():
-    lesson = rs.pade_lesson(rs.side_view(rs.MK3_COACH), TRACK, orders=(2, 8))
+    lesson = rs.pade_lesson(rs.coach(rs.MK3_COACH), TRACK, orders=(2, 8))
     assert lesson.speed == 31.0 and lesson.f_hz.shape == (2000,)
-    assert lesson.rms == rs.stationary_rms(rs.side_view(rs.MK3_COACH), TRACK, ("zdd_c", "zdd_front", "zdd_rear"))
+    assert lesson.rms == rs.stationary_rms(rs.coach(rs.MK3_COACH), TRACK, ("zdd_c", "zdd_front", "zdd_rear"))
     for row in lesson.orders:
         # the rear floor's delay of 0.6 s makes ωτ ≈ 30 at the bogie modes: far beyond any order here
         assert abs(row.rms["zdd_rear"] / lesson.rms["zdd_rear"] - 1) > 0.01, row.order

@@ -184,7 +184,7 @@ def test_lifted_equilibrium_is_rigid_for_the_derived_model_only():
     np.testing.assert_allclose(lifted, [z_mp, 0, z_mp, 1, 0, 1], rtol=1e-12, atol=1e-12)
     with pytest.raises(ValueError, match="not an equilibrium"):
         stationary_rms(paper.printed_eq1_model(MK3), TRACK)
-    with pytest.raises(TypeError, match="model"):
+    with pytest.raises(TypeError, match="system"):
         paper.lifted_equilibrium(MK3)
     with pytest.raises(ValueError, match="one track state"):
         paper.lifted_equilibrium(Skyhook(30e3).realisation())
@@ -203,8 +203,8 @@ def test_printed_eq1_acceleration_is_stationary_and_its_deflection_is_not():
     lift = paper.lifted_equilibrium(model)
     rms = stationary_rms(model, TRACK, "zdd_v", lift=lift)
     # independent: the PSD integral (quadrature converged to 1e-10; 1e-6 covers the split-interval tails)
-    assert rms["zdd_v"] == pytest.approx(rms_from_psd(model, TRACK, "zdd_v", lift=paper.lifted_equilibrium(model)),
-                                         rel=1e-6)
+    by_psd = rms_from_psd(model, TRACK, "zdd_v", lift=paper.lifted_equilibrium(model))
+    assert rms["zdd_v"] == pytest.approx(by_psd["zdd_v"], rel=1e-6)
     assert 100 * rms["zdd_v"] / G_STANDARD != pytest.approx(paper.PAPER_PASSIVE.acc_pct_g, rel=0.1)
     with pytest.raises(ValueError, match="random walk"):
         stationary_rms(model, TRACK, "defl", lift=lift)

@@ -26,7 +26,7 @@ def _delayed_inputs(v, shifts):
     (rs.MK3_COACH, rs.ModalSkyhook(30e3, 2e6, actuator_hz=5.0)),
 ], ids=["MK3-local-practical", "Manchester-passive", "MK3-modal-lag"])
 def test_simulate_equals_lsim_with_the_delayed_inputs_built_by_hand(params, controller):
-    system = rs.side_view(params) if controller is None else rs.close_loop(rs.side_view(params), controller)
+    system = rs.coach(params) if controller is None else rs.close_loop(rs.coach(params), controller)
     dt = rs.delay_step(system, TRACK.speed, 1e-3)
     t = dt * np.arange(6001)
     v = TRACK.sample_velocity(t, seed=11)
@@ -63,7 +63,7 @@ def _dense(system, t, v, shifts):
 def test_simulate_is_exact_at_fine_and_coarse_steps(dt):
     """The blocked recursion with the rails apart against the dense recursion in absolute coordinates, one step at a
     time, from 20 µs to the coarse limit."""
-    system = rs.close_loop(rs.side_view(rs.MK3_COACH), rs.Skyhook(30e3))
+    system = rs.close_loop(rs.coach(rs.MK3_COACH), rs.Skyhook(30e3))
     speed = 20.0                       # delays 0.13, 0.8, 0.93 s: whole samples of every dt here
     t = dt * np.arange(round((1.2 if dt < 1e-3 else 4.0) / dt) + 1)
     v = rs.step_velocity(t, height=0.2, duration=0.1, start=0.05)
@@ -76,7 +76,7 @@ def test_simulate_is_exact_at_fine_and_coarse_steps(dt):
 
 
 def test_simulate_on_a_coach_needs_the_speed_and_whole_sample_delays():
-    system = rs.side_view(rs.MK3_COACH)
+    system = rs.coach(rs.MK3_COACH)
     t = rs.time_grid(1.0, 1e-3)
     with pytest.raises(ValueError, match="speed is required"):
         rs.simulate(system, t, np.zeros(t.size))
@@ -104,7 +104,7 @@ def test_the_gradient_entry_pitches_the_body_nose_up_first_and_with_no_delay_is_
         np.abs(entry["defl_front"]).max(), np.abs(entry["defl_rear"]).max())
     # all wheelsets at one x: the ends follow the quarter car's gradient response exactly (1e-9 of the peak; both
     # are exact zero-order holds of the same grid)
-    coach = rs.close_loop(rs.side_view(p), rs.Skyhook(30e3))
+    coach = rs.close_loop(rs.coach(p), rs.Skyhook(30e3))
     level = dataclasses.replace(coach, positions={d: 0.0 for d in coach.disturbances})
     t = entry.t
     v = rs.gradient_velocity(t, speed=TRACK.speed, start=0.0)

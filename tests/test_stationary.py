@@ -155,8 +155,8 @@ def test_package_crosschecks_agree_with_the_test_s_own_quadrature_and_lyapunov()
     system = SYSTEMS["practical skyhook"]
     exact = stationary_rms(system, TRACK, ("zdd_v", "defl"))
     for output in ("zdd_v", "defl"):
-        assert rms_from_psd(system, TRACK, output) == pytest.approx(_psd_integral(system, output), rel=1e-8)
-        assert rms_from_psd(system, TRACK, output) == pytest.approx(exact[output], rel=1e-4)
+        assert rms_from_psd(system, TRACK, output)[output] == pytest.approx(_psd_integral(system, output), rel=1e-8)
+        assert rms_from_psd(system, TRACK, output)[output] == pytest.approx(exact[output], rel=1e-4)
     short = rms_from_simulation(system, TRACK, ("zdd_v",), duration=400.0, discard=50.0, batches=20)
     # same tolerance reasoning as the long-simulation test above
     assert abs(short["zdd_v"].rms - exact["zdd_v"]) <= 4 * short["zdd_v"].stderr + 1e-3 * exact["zdd_v"]
@@ -208,7 +208,7 @@ def test_rms_from_simulation_refuses_bad_settings(kwargs, error, name):
 @pytest.mark.parametrize("args, error, name", [
     (("system", TRACK, "zdd_v"), TypeError, "system"), ((PLANT, "track", "zdd_v"), TypeError, "track"),
     ((PLANT, TRACK, "nope"), ValueError, "output"),
-    # the old argument order: refused, naming the misplaced track (as the output it was passed as)
+    # track and outputs swapped: refused, naming the misplaced track (as the output it was passed as)
     ((PLANT, "zdd_v", TRACK), (TypeError, ValueError), "RandomTrack"),
 ])
 def test_rms_from_psd_refuses_bad_arguments(args, error, name):

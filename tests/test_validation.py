@@ -37,8 +37,8 @@ ZERO = np.zeros(T.size)
     (lambda: rs.weighted_rms(PLANT, None), "track"),
     (lambda: rs.simulate(rs.MK3, T, ZERO), "system"),
     (lambda: rs.simulate(PLANT.A, T, ZERO), "system"),
-    (lambda: rs.modes(rs.MK3), "model"),
-    (lambda: rs.modes(PLANT.A), "model"),
+    (lambda: rs.modes(rs.MK3), "system"),
+    (lambda: rs.modes(PLANT.A), "system"),
 ], ids=["stationary_rms-system", "stationary_rms-track", "output_psd-system", "output_psd-track",
         "weighted_rms-system", "weighted_rms-track", "simulate-params", "simulate-matrix", "modes-params",
         "modes-matrix"])
@@ -105,7 +105,7 @@ SWEEP = rs.sweep(rs.MK3, TRACK, c_sky=[0.0, 30e3], fc=[0.1])
 POINT = rs.design_point(SWEEP, 1)
 RESPONSE = rs.simulate(PLANT, T, ZERO)
 LAW = rs.Skyhook(30e3).realisation()
-COACH = rs.side_view(rs.MK3_COACH)
+COACH = rs.coach(rs.MK3_COACH)
 # several wheelsets and no positions along the vehicle: their delays are unknown
 UNPLACED = dataclasses.replace(COACH, positions={})
 RECORDING = rs.Recording(t0=0.0, fs=1e3, acc={"z": ZERO})
@@ -173,7 +173,7 @@ CASES = {
         (lambda: rs.best_gain(SWEEP, max_defl=1e-6), ValueError, "max_defl"),
     ],
     "close_loop": [
-        (lambda: rs.close_loop(rs.MK3, rs.Skyhook(3e4)), TypeError, "model"),
+        (lambda: rs.close_loop(rs.MK3, rs.Skyhook(3e4)), TypeError, "system"),
         (lambda: rs.close_loop(PLANT, 3e4), TypeError, "controller"),
         (lambda: rs.close_loop(PLANT, rs.Skyhook(300e3, fc=1.0)), rs.NotStableError, "not asymptotically stable"),
     ],
@@ -192,14 +192,14 @@ CASES = {
     ],
     "feedback": [
         (lambda: rs.feedback(PLANT, "controller"), TypeError, "controller"),
-        (lambda: rs.feedback(rs.MK3, LAW), TypeError, "plant"),
+        (lambda: rs.feedback(rs.MK3, LAW), TypeError, "system"),
         (lambda: rs.feedback(PLANT, rs.Skyhook(3e4, fc=None).realisation().__class__(
             A=np.zeros((0, 0)), B=np.zeros((0, 1)), G=np.zeros((0, 0)), C=np.zeros((1, 0)), D=[[1.0]],
             H=np.zeros((1, 0)), states=(), inputs=("nope",), disturbances=(), outputs=("f_act",), roles=(),
             owners=(), lift=np.zeros(0))), ValueError, "nope"),
     ],
     "frequency_response": [
-        (lambda: rs.frequency_response(rs.MK3, "zdd_v", "zd_t", 1.0), TypeError, "model"),
+        (lambda: rs.frequency_response(rs.MK3, "zdd_v", "zd_t", 1.0), TypeError, "system"),
         (lambda: rs.frequency_response(PLANT, "nope", "zd_t", 1.0), ValueError, "output"),
         (lambda: rs.frequency_response(PLANT, "zdd_v", "nope", 1.0), ValueError, "source"),
         (lambda: rs.frequency_response(PLANT, "zdd_v", "zd_t", [0.0]), ValueError, "f_hz"),
@@ -233,7 +233,7 @@ CASES = {
         (lambda: rs.least_cost(SWEEP, w_defl="1"), TypeError, "w_defl"),
         (lambda: rs.least_cost(SWEEP, reference="passive"), ValueError, "reference"),
     ],
-    "modes": [(lambda: rs.modes(None), TypeError, "model"), (lambda: rs.modes(LAW.A), TypeError, "model")],
+    "modes": [(lambda: rs.modes(None), TypeError, "system"), (lambda: rs.modes(LAW.A), TypeError, "system")],
     "output_psd": [
         (lambda: rs.output_psd(PLANT, TRACK, "nope", [1.0]), ValueError, "output"),
         (lambda: rs.output_psd(PLANT, TRACK, "defl", [-1.0]), ValueError, "f_hz"),
@@ -254,7 +254,7 @@ CASES = {
     ],
     "rms_from_psd": [
         (lambda: rs.rms_from_psd(rs.MK3, TRACK, "zdd_v"), TypeError, "system"),
-        (lambda: rs.rms_from_psd(PLANT, TRACK, "nope"), ValueError, "output"),
+        (lambda: rs.rms_from_psd(PLANT, TRACK, "nope"), ValueError, "outputs"),
     ],
     "rms_from_simulation": [
         (lambda: rs.rms_from_simulation(PLANT, "track", "zdd_v"), TypeError, "track"),
@@ -459,13 +459,13 @@ CASES = {
         (lambda: rs.pade_lesson(COACH, TRACK, outputs=("z_c",)), ValueError, "z_c"),
         (lambda: rs.pade_lesson(COACH, 31.0), TypeError, "track"),
     ],
-    "side_view": [(lambda: rs.side_view(rs.MK3), TypeError, "params"),
-                  (lambda: rs.side_view(None), TypeError, "params")],
+    "coach": [(lambda: rs.coach(rs.MK3), TypeError, "params"),
+                  (lambda: rs.coach(None), TypeError, "params")],
     "track_response": [
-        (lambda: rs.track_response(COACH, "nope", [1.0], 31.0), ValueError, "output"),
-        (lambda: rs.track_response(COACH, "zdd_c", [0.0], 31.0), ValueError, "f_hz"),
-        (lambda: rs.track_response(COACH, "zdd_c", [1.0], None), TypeError, "speed"),
-        (lambda: rs.track_response(UNPLACED, "zdd_c", [1.0], 31.0), ValueError, "positions"),
+        (lambda: rs.track_response(COACH, TRACK, "nope", [1.0]), ValueError, "output"),
+        (lambda: rs.track_response(COACH, TRACK, "zdd_c", [0.0]), ValueError, "f_hz"),
+        (lambda: rs.track_response(COACH, 31.0, "zdd_c", [1.0]), TypeError, "track"),
+        (lambda: rs.track_response(UNPLACED, TRACK, "zdd_c", [1.0]), ValueError, "positions"),
     ],
     # --- railsusp_nb.paper
     "h2_bound": [(lambda: rs.h2_bound(rs.MK3, TRACK, 0.0), ValueError, "defl_rms"),
@@ -494,7 +494,7 @@ CASES = {
     "simulate_with_noise": [(lambda: rs.simulate_with_noise(rs.close_loop(PLANT, rs.Skyhook(3e4)), T, ZERO,
                                                             {"n": ZERO}), ValueError, "inputs")],
     "with_sensor_noise": [(lambda: rs.with_sensor_noise(PLANT, rs.Skyhook(3e4), "zd_v"), ValueError, "noisy")],
-    "margins": [(lambda: rs.margins(rs.MK3, rs.Skyhook(3e4)), TypeError, "model")],
+    "margins": [(lambda: rs.margins(rs.MK3, rs.Skyhook(3e4)), TypeError, "system")],
     "parameter_errors": [(lambda: rs.parameter_errors(rs.MK3, rs.Skyhook(3e4), TRACK, [1.0, -0.2]), ValueError,
                           "factors")],
     "recovery_sweep": [(lambda: rs.recovery_sweep(rs.MK3, TRACK, 0.01, [-1.0]), ValueError, "recoveries")],
@@ -510,7 +510,7 @@ CASES = {
     "gradient_test": [(lambda: paper.gradient_test(rs.MK3, 3e4), TypeError, "controller"),
                       (lambda: paper.gradient_test(duration=10.0), ValueError, "duration"),
                       (lambda: paper.gradient_test("MK3"), TypeError, "params")],
-    "lifted_equilibrium": [(lambda: paper.lifted_equilibrium(rs.MK3), TypeError, "model"),
+    "lifted_equilibrium": [(lambda: paper.lifted_equilibrium(rs.MK3), TypeError, "system"),
                            (lambda: paper.lifted_equilibrium(LAW), ValueError, "track state")],
     "open_loop": [(lambda: paper.open_loop(rs.MK3, 3e4), TypeError, "controller"),
                   (lambda: paper.open_loop("MK3", rs.Skyhook(3e4)), TypeError, "params")],

@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from ..core.design import coach_ride_quality
 from ..core.systems import modes, wheelset_delays
-from ..core.vehicle import MANCHESTER_BENCHMARK, MK3_COACH, RandomTrack, side_view
+from ..core.vehicle import MANCHESTER_BENCHMARK, MK3_COACH, RandomTrack, coach
 from ._framework import Exercise, register
 
 __all__ = ["SPEED", "rear_delay", "pitch_hz", "bounce_cancelling_speed", "worse_end"]
@@ -17,11 +17,11 @@ SPEED = 31.0
 
 def rear_delay(speed: float = SPEED) -> float:
     """Exercise 08.1: the delay [s] of the MK3 coach's rear wheelset behind its leading one at ``speed`` [m/s]."""
-    return float(wheelset_delays(side_view(MK3_COACH), speed)[-1])
+    return float(wheelset_delays(coach(MK3_COACH), speed)[-1])
 
 
 def _mode_hz(params, owner: str) -> float:
-    return next(m.natural_hz for m in modes(side_view(params)) if m.owner == owner)
+    return next(m.natural_hz for m in modes(coach(params)) if m.owner == owner)
 
 
 def pitch_hz() -> float:
@@ -51,7 +51,7 @@ register(Exercise(
     key="08.2", question="The body pitch natural frequency of the Manchester benchmark coach [Hz], to 3 significant "
                          "figures",
     expected=pitch_hz, unit="Hz", rtol=0.005,
-    hint="rs.modes(rs.side_view(rs.MANCHESTER_BENCHMARK)) lists the modes; the body pitch has owner 'th_c'."))
+    hint="rs.modes(rs.coach(rs.MANCHESTER_BENCHMARK)) lists the modes; the body pitch has owner 'th_c'."))
 
 register(Exercise(
     key="08.3", question="The speed at which the first bounce zero of the MK3 coach's bogie spacing, V/(4l), falls on "

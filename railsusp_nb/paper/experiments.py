@@ -36,9 +36,8 @@ class GainOptimum:
     limit: float
 
 
-def optimum_gain(params: VehicleParams = MK3, fc: float | None = 0.1, zeta: float = 0.7,
-              track: RandomTrack = RandomTrack(), criterion: str = "acc",
-              c_range: tuple[float, float] = (1e3, 5e6)) -> GainOptimum:
+def optimum_gain(params: VehicleParams = MK3, track: RandomTrack = RandomTrack(), fc: float | None = 0.1,
+                 zeta: float = 0.7, criterion: str = "acc", c_range: tuple[float, float] = (1e3, 5e6)) -> GainOptimum:
     """The closed-loop skyhook gain in ``c_range`` [N·s/m] that minimises the r.m.s. ``criterion`` (``"acc"`` body
     acceleration or ``"defl"`` secondary deflection) of :func:`railsusp_nb.ride_quality`, by a bounded scalar
     search in log c_sky. The range is cut at 99.9 % of the :func:`railsusp_nb.stability_limit` of the law (the practical

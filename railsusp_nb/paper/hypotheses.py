@@ -181,22 +181,22 @@ def printed_eq1_model(params: VehicleParams) -> LinearModel:
     return dataclasses.replace(plant, A=A)
 
 
-def lifted_equilibrium(model: LinearModel) -> np.ndarray:
+def lifted_equilibrium(system: LinearModel) -> np.ndarray:
     """The state at rest when the rail is lifted by 1 m and held there: the solution of A x = 0 with the track
     state z_t = 1 (dimensionless: metres of state per metre of lift; velocities 0). For a statically consistent
-    model it is the rigid translation (every displacement 1); for :func:`printed_eq1_model` it is not.
+    system it is the rigid translation (every displacement 1); for :func:`printed_eq1_model` it is not.
     Raises ``ValueError`` if that equilibrium is not unique."""
     __tracebackhide__ = True
-    _checks.instance("model", model, LinearModel, "a LinearModel")
-    if len(model.tracks) != 1:
-        raise ValueError(f"the model must have one track state; it has {dict(model.tracks)}")
-    t = model.state_index(next(iter(model.tracks.values())))
-    keep = [i for i in range(len(model.states)) if i != t]
-    A_keep = model.A[np.ix_(keep, keep)]
+    _checks.instance("system", system, LinearModel, "a LinearModel")
+    if len(system.tracks) != 1:
+        raise ValueError(f"the system must have one track state; it has {dict(system.tracks)}")
+    t = system.state_index(next(iter(system.tracks.values())))
+    keep = [i for i in range(len(system.states)) if i != t]
+    A_keep = system.A[np.ix_(keep, keep)]
     if np.linalg.cond(A_keep) > 1e12:
         raise ValueError("the equilibrium on a lifted rail is not unique (the system without z_t is singular)")
-    x = np.empty(len(model.states))
-    x[keep] = -np.linalg.solve(A_keep, model.A[keep, t])
+    x = np.empty(len(system.states))
+    x[keep] = -np.linalg.solve(A_keep, system.A[keep, t])
     x[t] = 1.0
     return x
 

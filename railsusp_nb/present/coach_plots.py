@@ -10,10 +10,10 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Rectangle
 
 from ..core.design import POSITIONS
-from ..core.random import PadeLesson
-from ..core.systems import LinearModel, Response, modes, track_response
+from ..core.random import PadeLesson, output_psd, track_response
+from ..core.systems import LinearModel, Response, modes
 from ..core.units import G_STANDARD
-from ..core.vehicle import CoachParams, RandomTrack, geometric_filters, side_view
+from ..core.vehicle import CoachParams, RandomTrack, geometric_filters, coach
 from .figure_marks import acc_label
 
 __all__ = ["POSITION_COLOURS", "plot_geometric_filters", "plot_end_spectra", "plot_speed_sweep", "plot_gain_map",
@@ -24,7 +24,7 @@ POSITION_COLOURS = {"centre": "C0", "front": "C1", "rear": "C3"}
 
 
 def _body_modes(params: CoachParams) -> dict[str, float]:
-    found = {m.owner: m.natural_hz for m in modes(side_view(params))}
+    found = {m.owner: m.natural_hz for m in modes(coach(params))}
     return {"bounce": found["z_c"], "pitch": found["th_c"]}
 
 
@@ -55,10 +55,10 @@ def plot_end_spectra(system: LinearModel, track: RandomTrack, f_hz: np.ndarray, 
     difference front − rear, which is the bounce–pitch cross term 4 l Re(T_b T̄_p) S (z̈_front,rear = z̈_c ± l θ̈)."""
     fig, (ax_psd, ax_cross) = plt.subplots(1, 2, figsize=(11.5, 4.0))
     for position, output in POSITIONS.items():
-        psd = np.abs(track_response(system, output, f_hz, track.speed)) ** 2 * track.velocity_psd
-        ax_psd.loglog(f_hz, psd, color=POSITION_COLOURS[position], lw=1.3, label=position)
-    bounce = track_response(system, "zdd_c", f_hz, track.speed)
-    pitch = track_response(system, "thdd_c", f_hz, track.speed)
+        ax_psd.loglog(f_hz, output_psd(system, track, output, f_hz), color=POSITION_COLOURS[position], lw=1.3,
+                      label=position)
+    bounce = track_response(system, track, "zdd_c", f_hz)
+    pitch = track_response(system, track, "thdd_c", f_hz)
     cross = 4 * l * (bounce * np.conj(pitch)).real * track.velocity_psd
     ax_cross.semilogx(f_hz, cross, color="k", lw=1.2)
     ax_cross.axhline(0.0, color="0.5", lw=0.8)

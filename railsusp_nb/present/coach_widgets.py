@@ -14,8 +14,9 @@ from matplotlib.figure import Figure
 from ..core import _checks
 from ..core.control import ModalSkyhook, close_loop
 from ..core.design import POSITIONS, CoachRideQuality, coach_ride_quality, gradient_entry
-from ..core.systems import NotStableError, track_response
-from ..core.vehicle import MK3_COACH, CoachParams, GradientTransition, RandomTrack, side_view
+from ..core.random import output_psd
+from ..core.systems import NotStableError
+from ..core.vehicle import MK3_COACH, CoachParams, GradientTransition, RandomTrack, coach
 from .panels import STYLE, Panel, control_layout, instability, readout_table, sig3
 from .widgets import FC_RANGE, cutoff_slider, gain_slider
 
@@ -79,7 +80,7 @@ class CoachPanel(Panel):
         self._arguments = {"params": params, "track": track, "c_bounce": c_bounce, "c_pitch": c_pitch, "fc": fc,
                            "zeta": self.zeta, "horizon": self.horizon}
         self.params, self.track = params, track
-        self.plant = side_view(params)
+        self.plant = coach(params)
         self.f = np.logspace(-1, math.log10(20.0), 300)
         figure = Figure(figsize=(7.6, 7.0), dpi=100, layout="constrained")
         ax_psd, ax_grad = figure.subplots(2, 1, height_ratios=(1.3, 1.0))
@@ -132,8 +133,7 @@ class CoachPanel(Panel):
         return RandomTrack(self.track.A_r, self.speed.value)
 
     def _spectra(self, system, track: RandomTrack) -> dict[str, np.ndarray]:
-        return {position: np.abs(track_response(system, output, self.f, track.speed)) ** 2 * track.velocity_psd
-                for position, output in POSITIONS.items()}
+        return {position: output_psd(system, track, output, self.f) for position, output in POSITIONS.items()}
 
     def _entry(self, controller: ModalSkyhook | None, track: RandomTrack) -> tuple[np.ndarray, dict[str, np.ndarray]]:
         run = gradient_entry(self.params, controller, track, self.transition)

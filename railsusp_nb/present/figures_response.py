@@ -37,10 +37,10 @@ def plot_transmissibility(f_hz: np.ndarray, magnitude: np.ndarray, output: str =
     return ax
 
 
-def plot_acceleration_spectrum(model: LinearModel, f_hz: np.ndarray, psd: np.ndarray, cumulative: np.ndarray,
+def plot_acceleration_spectrum(system: LinearModel, f_hz: np.ndarray, psd: np.ndarray, cumulative: np.ndarray,
                                total: float, title: str) -> tuple[Axes, Axes]:
     """Two panels over frequency [Hz]: the one-sided PSD of the body acceleration [(m/s²)²/Hz] and its cumulative
-    r.m.s. below f [%g] rising to ``total`` [m/s²]; the oscillatory modes of ``model`` marked on both."""
+    r.m.s. below f [%g] rising to ``total`` [m/s²]; the oscillatory modes of ``system`` marked on both."""
     f = np.asarray(f_hz, dtype=float)
     fig, (ax_s, ax_c) = plt.subplots(2, 1, sharex=True, figsize=(7.0, 5.5))
     ax_s.loglog(f, psd, color="C0")
@@ -52,5 +52,5 @@ def plot_acceleration_spectrum(model: LinearModel, f_hz: np.ndarray, psd: np.nda
     ax_c.set_ylabel("r.m.s. of body acceleration\n" r"$\ddot z_v$ below $f$ [%g]")
     ax_c.set_xlabel("frequency $f$ [Hz]")
     ax_c.legend(loc="center right")                  # below the plateau, right of the body mode's rise
-    mark_mode_lines(ax_s, model, text_y=0.05, axes=(ax_c,))
+    mark_mode_lines(ax_s, system, text_y=0.05, axes=(ax_c,))
     return ax_s, ax_c

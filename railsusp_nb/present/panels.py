@@ -40,11 +40,11 @@ def control_layout() -> w.Layout:
     return w.Layout(width=CONTROL_WIDTH)
 
 
-def instability(plant: LinearModel, controller: Skyhook, gains: tuple[str, str] = ("gain", "c_sky")
+def instability(system: LinearModel, controller: Skyhook, gains: tuple[str, str] = ("gain", "c_sky")
                  ) -> tuple[str, str]:
     """What makes the loop of ``controller`` unstable, in one plain line, and the eigenvalue behind it (HTML);
     ``gains`` names the controller's gain(s) as the line says them (e.g. ``("gains", "c_bounce or c_pitch")``)."""
-    loop = feedback(plant, controller.realisation_for(plant))
+    loop = feedback(system, controller.realisation_for(system))
     growing = [m for m in modes(loop) if m.kind != "rigid" and not m.stable]
     gain, names = gains
     what, lower = (gain, f"lower {names}") if controller.fc is None else (f"{gain} and cut-off",

@@ -187,10 +187,10 @@ def draw_midpoint_free_body(ax: Axes | None = None) -> Axes:
 
 # --- frequency response ----------------------------------------------------------------------------------------
 
-def mark_mode_lines(ax: Axes, model: LinearModel, text_y: float = 0.03, axes: tuple[Axes, ...] = ()) -> None:
-    """Dotted vertical lines at the natural frequencies of ``model``'s oscillatory modes on ``ax`` (and on each of
+def mark_mode_lines(ax: Axes, system: LinearModel, text_y: float = 0.03, axes: tuple[Axes, ...] = ()) -> None:
+    """Dotted vertical lines at the natural frequencies of ``system``'s oscillatory modes on ``ax`` (and on each of
     ``axes``), each named on ``ax`` at height ``text_y`` (axes fraction)."""
-    for mode in modes(model):
+    for mode in modes(system):
         if mode.oscillatory:
             for each in (ax, *axes):
                 each.axvline(mode.natural_hz, color="0.5", ls=":", lw=1.0, zorder=1)
@@ -198,17 +198,17 @@ def mark_mode_lines(ax: Axes, model: LinearModel, text_y: float = 0.03, axes: tu
                     transform=ax.get_xaxis_transform(), fontsize=8, color="0.3")
 
 
-def plot_frequency_response(model: LinearModel, output: str, source: str, f_hz: np.ndarray | None = None,
+def plot_frequency_response(system: LinearModel, output: str, source: str, f_hz: np.ndarray | None = None,
                             ax: Axes | None = None, label: str | None = None, mark_modes: bool = True,
                             wrap: bool = False) -> Axes:
     """Bode magnitude |output/source| on log-log axes, labelled in words + symbol + unit (:func:`ratio_label`, on
     two lines if ``wrap``); dotted lines at the natural frequencies of the oscillatory modes."""
     f = np.logspace(-1, 2, 600) if f_hz is None else np.asarray(f_hz, dtype=float)
     ax = ax or plt.figure().add_subplot()
-    magnitude = np.abs(frequency_response(model, output, source, f))
+    magnitude = np.abs(frequency_response(system, output, source, f))
     ax.loglog(f, magnitude, label=label)
     if mark_modes:
-        mark_mode_lines(ax, model)
+        mark_mode_lines(ax, system)
     ax.set_xlabel("frequency $f$ [Hz]")
     ax.set_ylabel(ratio_label(output, source, wrap))
     return ax

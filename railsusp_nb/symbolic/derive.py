@@ -32,7 +32,7 @@ from types import MappingProxyType
 
 import sympy as sp
 
-from .network import (QUARTER_CAR, SIDE_VIEW, SIDE_VIEW_SIMPLE, Actuator, Body, Damper, Network, Node, Spring, Track,
+from .network import (QUARTER_CAR, COACH, COACH_SIMPLE, Actuator, Body, Damper, Network, Node, Spring, Track,
                       derivative_name)
 
 __all__ = [
@@ -44,8 +44,8 @@ __all__ = [
 GENERATED_PATH = Path(__file__).resolve().parent.parent / "core" / "vehicle" / "_generated.py"
 
 #: Networks compiled into :mod:`railsusp_nb.core.vehicle._generated`, by function name. Add a network here to generate it.
-NETWORKS: dict[str, Network] = {"quarter_car": QUARTER_CAR, "side_view": SIDE_VIEW,
-                                "side_view_simple": SIDE_VIEW_SIMPLE}
+NETWORKS: dict[str, Network] = {"quarter_car": QUARTER_CAR, "coach": COACH,
+                                "coach_simple": COACH_SIMPLE}
 
 
 def _parameter_names(network: Network) -> list[str]:

@@ -11,7 +11,7 @@ Naming rule (used by :mod:`railsusp_nb.symbolic.derive` and the whole API): a co
 ``zd_v`` and the acceleration ``zdd_v`` — a ``d`` per time derivative after the part before the first ``_``.
 
 Sources: Figure 1 and Figure 2 of the paper (unicycle model, Oda–Nishimura air spring after Oda & Nishimura
-1970); the actuator acts between body and bogie (Figure 10). The whole coach in side view (:data:`SIDE_VIEW`) is the
+1970); the actuator acts between body and bogie (Figure 10). The whole coach in side view (:data:`COACH`) is the
 same network repeated at two bogies and four wheelsets under one pitching body.
 """
 
@@ -21,7 +21,7 @@ from dataclasses import dataclass
 
 __all__ = [
     "Body", "Node", "Track", "Spring", "Damper", "Actuator", "Output", "Mirror", "Network",
-    "derivative_name", "QUARTER_CAR", "SIDE_VIEW", "SIDE_VIEW_SIMPLE", "ENDS",
+    "derivative_name", "QUARTER_CAR", "COACH", "COACH_SIMPLE", "ENDS",
 ]
 
 
@@ -173,7 +173,7 @@ _WHEEL_POINTS = (("z_b1 + a*th_b1", "z_t1"), ("z_b1 - a*th_b1", "z_t2"),
                  ("z_b2 + a*th_b2", "z_t3"), ("z_b2 - a*th_b2", "z_t4"))
 
 
-def _side_view(air_spring: bool) -> Network:
+def _coach(air_spring: bool) -> Network:
     """The side-view network with an Oda–Nishimura air spring (massless mid-point) or a simple secondary (spring
     k_s in parallel with damper c_s) between the body point above each bogie and the bogie centre."""
     coordinates = [Body("z_c", mass="m_b", label="body bounce"), Body("th_c", mass="J_b", label="body pitch")]
@@ -221,8 +221,8 @@ def _side_view(air_spring: bool) -> Network:
 #: centre), the primary deflections ``defl_p1 … defl_p4`` (bogie point above the wheelset minus its rail) and the
 #: actuator forces ``f_act_front``/``f_act_rear`` (each between the body point above its bogie, +, and the bogie
 #: centre, −).
-SIDE_VIEW = _side_view(air_spring=True)
+COACH = _coach(air_spring=True)
 
 #: The side view with a simple secondary (spring ``k_s`` ∥ damper ``c_s``) at each bogie, for coaches without an air
-#: spring (16 states; outputs as :data:`SIDE_VIEW`).
-SIDE_VIEW_SIMPLE = _side_view(air_spring=False)
+#: spring (16 states; outputs as :data:`COACH`).
+COACH_SIMPLE = _coach(air_spring=False)

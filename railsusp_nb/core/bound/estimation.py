@@ -229,19 +229,19 @@ class LQG:
                            labels={"kalman filter": "Kalman filter (LQG)"})
 
 
-def with_sensor_noise(model: LinearModel, controller: Controller, noisy: tuple[str, ...]) -> LinearModel:
-    """``controller`` closed around ``model`` with additive sensor noise on the measured signals ``noisy``: each
+def with_sensor_noise(system: LinearModel, controller: Controller, noisy: tuple[str, ...]) -> LinearModel:
+    """``controller`` closed around ``system`` with additive sensor noise on the measured signals ``noisy``: each
     becomes an external input ``n_<signal>`` (in the signal's unit) of the closed loop, through a sensor block
-    between the plant's output and the controller. ``model`` is a plant on one track input (the quarter car).
+    between the plant's output and the controller. ``system`` is a plant on one track input (the quarter car).
     Raises ``ValueError`` for a signal the controller does not measure, a controller without a realisation of its own
     (a coach's modal skyhook) or a plant on several track inputs, and :class:`railsusp_nb.NotStableError` for an
     unstable loop."""
     __tracebackhide__ = True
-    _checks.instance("model", model, LinearModel, "a LinearModel, e.g. railsusp_nb.quarter_car(railsusp_nb.MK3)")
+    _checks.instance("system", system, LinearModel, "a LinearModel, e.g. railsusp_nb.quarter_car(railsusp_nb.MK3)")
     _checks.instance("controller", controller, Controller, "a controller with realisation()")
-    if len(model.tracks) != 1:
-        raise ValueError(f"model has {len(model.tracks)} track inputs {tuple(model.tracks)}: sensor noise in the loop "
-                         "is modelled for a plant on one track input (its stationary r.m.s. by noisy_rms); valid: "
+    if len(system.tracks) != 1:
+        raise ValueError(f"system has {len(system.tracks)} track inputs {tuple(system.tracks)}: sensor noise in the "
+                         "loop is modelled for a plant on one track input (its stationary r.m.s. by noisy_rms); valid: "
                          "the quarter car, railsusp_nb.quarter_car(params)")
     try:
         block = controller.realisation()
@@ -255,7 +255,7 @@ def with_sensor_noise(model: LinearModel, controller: Controller, noisy: tuple[s
                           D=np.hstack([np.eye(k), np.eye(k)]), H=np.zeros((k, 0)), states=(),
                           inputs=noisy + tuple(f"n_{name}" for name in noisy), disturbances=(),
                           outputs=tuple(measured.values()), roles=(), owners=(), lift=np.zeros(0))
-    closed = interconnect(model, sensors, rename(block, inputs=measured))
+    closed = interconnect(system, sensors, rename(block, inputs=measured))
     track_relative(closed)   # raises NotStableError, naming the eigenvalue, if the loop is not stable
     return closed
 

@@ -43,44 +43,44 @@ _QUARTER_CAR_CONTROLLERS = ("a controller for the quarter car that measures its 
                              "'f_act', e.g. railsusp_nb.Skyhook(30e3), a railsusp_nb.LQG or an h2_bound's controller")
 
 
-def _block(model: LinearModel, controller: Controller) -> LinearModel:
-    """``controller``'s block for the one-actuator plant ``model``, checked: margins and parameter errors are
+def _block(system: LinearModel, controller: Controller) -> LinearModel:
+    """``controller``'s block for the one-actuator plant ``system``, checked: margins and parameter errors are
     defined for one loop, cut at one actuator force."""
     __tracebackhide__ = True
-    _checks.instance("model", model, LinearModel, "a LinearModel, e.g. railsusp_nb.quarter_car(railsusp_nb.MK3)")
+    _checks.instance("system", system, LinearModel, "a LinearModel, e.g. railsusp_nb.quarter_car(railsusp_nb.MK3)")
     _checks.instance("controller", controller, Controller, "a controller with realisation(), e.g. "
                      "railsusp_nb.Skyhook(30e3)")
-    if not model.inputs:
-        raise ValueError(f"model has no inputs (states {model.states[:6]}...): it is already a closed loop, with no "
+    if not system.inputs:
+        raise ValueError(f"system has no inputs (states {system.states[:6]}...): it is already a closed loop, with no "
                          "actuator force left to cut the loop at; valid: the open-loop plant, e.g. "
                          "railsusp_nb.quarter_car(railsusp_nb.MK3), with the controller passed separately")
-    if model.inputs != ("f_act",):
-        raise ValueError(f"model has the inputs {model.inputs}; margins are defined for one actuator loop, cut at its "
-                         "force: valid: the quarter car with its one input 'f_act', railsusp_nb.quarter_car(params) "
+    if system.inputs != ("f_act",):
+        raise ValueError(f"system has the inputs {system.inputs}; margins are defined for one actuator loop, cut at "
+                         "its force: valid: the quarter car with its one input 'f_act', railsusp_nb.quarter_car(params) "
                          "(a coach in side view has two actuators, f_act_front and f_act_rear, and no single loop)")
     for_plant = getattr(controller, "realisation_for", None)
     try:
-        block = controller.realisation() if for_plant is None else for_plant(model)
+        block = controller.realisation() if for_plant is None else for_plant(system)
     except ValueError as error:
         raise ValueError(f"controller = {controller!r:.100} cannot be closed around the quarter car's one actuator "
                          f"({error}); valid: {_QUARTER_CAR_CONTROLLERS}") from None
     _checks.instance("controller.realisation()", block, LinearModel, "a LinearModel block")
-    unmeasurable = [name for name in block.inputs if name not in model.outputs]
+    unmeasurable = [name for name in block.inputs if name not in system.outputs]
     if "f_act" not in block.outputs or unmeasurable:
         raise ValueError(f"controller = {controller!r:.100} measures {block.inputs} and drives {block.outputs}, but "
-                         f"model has the outputs {model.outputs} and the input 'f_act'; valid: "
+                         f"system has the outputs {system.outputs} and the input 'f_act'; valid: "
                          f"{_QUARTER_CAR_CONTROLLERS}")
     return block
 
 
-def loop_at_actuator(model: LinearModel, controller: Controller) -> tuple[np.ndarray, ...]:
-    """``(A, B, C, D)`` of G(s), the transfer from the force acting on ``model`` (``f_act`` [N]) to the force
+def loop_at_actuator(system: LinearModel, controller: Controller) -> tuple[np.ndarray, ...]:
+    """``(A, B, C, D)`` of G(s), the transfer from the force acting on ``system`` (``f_act`` [N]) to the force
     ``controller`` demands [N], with the loop cut at the actuator, in track-relative coordinates; L = −G.
-    ``model`` is the open-loop quarter car (one actuator input ``f_act``), ``controller`` one for it: anything else
+    ``system`` is the open-loop quarter car (one actuator input ``f_act``), ``controller`` one for it: anything else
     raises ``ValueError`` naming the argument and what is valid."""
     __tracebackhide__ = True
-    block = _block(model, controller)
-    broken = interconnect(model, rename(block, outputs={"f_act": "f_ctrl"}))
+    block = _block(system, controller)
+    broken = interconnect(system, rename(block, outputs={"f_act": "f_ctrl"}))
     keep = np.array([s not in broken.tracks.values() for s in broken.states])
     if not lifts_rigidly(broken.A, broken.lift):
         raise ValueError(f"controller = {controller!r:.100} feeds back an absolute displacement: lifting the loop "
@@ -127,20 +127,20 @@ def _edge(A, B, C, D, inside: float, outside: float) -> float:
 
 
 @single_threaded
-def margins(model: LinearModel, controller: Controller) -> Margins:
-    """Gain, phase and delay margins of ``controller`` on ``model`` with the loop cut at the actuator (module
-    docstring). Margins are defined for one actuator loop: ``model`` is the open-loop quarter car
+def margins(system: LinearModel, controller: Controller) -> Margins:
+    """Gain, phase and delay margins of ``controller`` on ``system`` with the loop cut at the actuator (module
+    docstring). Margins are defined for one actuator loop: ``system`` is the open-loop quarter car
     (:func:`railsusp_nb.quarter_car`, one input ``f_act``) and ``controller`` one for it; a side view (two
     actuators), a loop already closed or a coach's controller raise ``ValueError`` naming the argument. Raises
     :class:`railsusp_nb.NotStableError` naming the controller and the eigenvalue if the nominal closed loop is not
     asymptotically stable."""
     __tracebackhide__ = True
-    A, B, C, D = loop_at_actuator(model, controller)
+    A, B, C, D = loop_at_actuator(system, controller)
     if not _stable(A, B, C, D, 1.0):
         loop = 1.0 - float(D[0, 0])
         poles = np.linalg.eigvals(A + B @ C / loop) if abs(loop) >= 1e-12 else np.array([math.inf])
         worst = complex(poles[np.argmax(poles.real)])
-        raise NotStableError(f"controller = {controller!r:.100} does not stabilise model: the nominal closed loop has "
+        raise NotStableError(f"controller = {controller!r:.100} does not stabilise system: the nominal closed loop has "
                              f"the eigenvalue {worst:.6g} (real part not below the package's stability margin), so "
                              "it has no margins; valid: a stabilising controller")
     grid = np.geomspace(*_K_RANGE, 801)

@@ -34,7 +34,7 @@ class ModalSkyhook:
 
     Valid ranges: 0 <= c_bounce <= 1e8 N·s/m, 0 <= c_pitch <= 1e10 N·m·s/rad; ``fc``, ``zeta`` and
     ``actuator_hz`` as :class:`railsusp_nb.Skyhook`. Closed with :func:`railsusp_nb.close_loop` around a side view
-    (:func:`railsusp_nb.side_view`), whose bogie spacing it needs."""
+    (:func:`railsusp_nb.coach`), whose bogie spacing it needs."""
 
     c_bounce: float
     c_pitch: float
@@ -54,26 +54,26 @@ class ModalSkyhook:
         """Refused: the forces depend on the coach's bogie spacing; :func:`railsusp_nb.close_loop` uses
         :meth:`realisation_for` with the plant."""
         raise ValueError("a modal skyhook shares its force and moment by the coach's bogie spacing: close it around "
-                         "a coach, railsusp_nb.close_loop(railsusp_nb.side_view(params), controller)")
+                         "a coach, railsusp_nb.close_loop(railsusp_nb.coach(params), controller)")
 
-    def realisation_for(self, plant: LinearModel) -> LinearModel:
-        """The block for the side view ``plant``: from ``zd_c``, ``thd_c`` (ideal) or ``zdd_c``, ``thdd_c``
+    def realisation_for(self, system: LinearModel) -> LinearModel:
+        """The block for the side view ``system``: from ``zd_c``, ``thd_c`` (ideal) or ``zdd_c``, ``thdd_c``
         (practical) to ``f_act_front``, ``f_act_rear`` [N], with the force ``F_bounce`` [N], the moment
         ``M_pitch`` [N·m] and, practical, the estimates ``zd_c_est``, ``thd_c_est`` as further outputs."""
         __tracebackhide__ = True
-        _checks.instance("plant", plant, LinearModel, "a side view, railsusp_nb.side_view(params)")
-        if not isinstance(plant.params, CoachParams) or \
-                tuple(force for force, _ in actuator_stations(plant)) != ("f_act_front", "f_act_rear"):
+        _checks.instance("system", system, LinearModel, "a side view, railsusp_nb.coach(params)")
+        if not isinstance(system.params, CoachParams) or \
+                tuple(force for force, _ in actuator_stations(system)) != ("f_act_front", "f_act_rear"):
             raise ValueError(f"controller = {self!r} is a modal skyhook of a coach's bounce and pitch, but the model "
-                             f"given has inputs {plant.inputs} and {type(plant.params).__name__}; valid: a coach in "
-                             "side view with actuators f_act_front and f_act_rear, railsusp_nb.side_view(params)")
+                             f"given has inputs {system.inputs} and {type(system.params).__name__}; valid: a coach in "
+                             "side view with actuators f_act_front and f_act_rear, railsusp_nb.coach(params)")
         # front <-> rear leaves the bounce and reverses the pitch: the laws' states keep or change sign, the lags
         # at the ends change places
-        symmetric = (plant.mirror.get("zd_c") == ("zd_c", 1) and plant.mirror.get("thd_c") == ("thd_c", -1)
-                     and plant.mirror.get("f_act_front") == ("f_act_rear", 1))
+        symmetric = (system.mirror.get("zd_c") == ("zd_c", 1) and system.mirror.get("thd_c") == ("thd_c", -1)
+                     and system.mirror.get("f_act_front") == ("f_act_rear", 1))
         images = (("bounce", "bounce", 1), ("pitch", "pitch", -1), ("front", "rear", 1),
                   ("rear", "front", 1)) if symmetric else ()
-        return _modal(self.c_bounce, self.c_pitch, self.fc, self.zeta, self.actuator_hz, plant.params.l, images)
+        return _modal(self.c_bounce, self.c_pitch, self.fc, self.zeta, self.actuator_hz, system.params.l, images)
 
 
 @functools.lru_cache(maxsize=4096)   # immutable blocks; maps and sliders ask for the same design again

@@ -5,7 +5,7 @@ inputs are named after the plant outputs it measures, its outputs after the plan
 its states have the roles ``"controller"`` or ``"actuator"``. :func:`close_loop` joins block and plant through the
 one interconnection helper (:func:`railsusp_nb.core.systems.feedback`), so an actuator lag, a weighting filter
 or another law is just another block. A controller whose block depends on the plant — on how many actuators it
-has and where (a whole coach, :func:`railsusp_nb.side_view`) — also has ``realisation_for(plant)``, which
+has and where (a whole coach, :func:`railsusp_nb.coach`) — also has ``realisation_for(system)``, which
 :func:`close_loop` then uses.
 
 **Actuator stations.** Each actuator input ``f_act…`` of a plant acts on a body point whose absolute velocity and
@@ -118,16 +118,16 @@ class Skyhook:
         practical law, the velocity estimate ``zd_v_est`` [m/s]. Built once: the controller is immutable."""
         return _realise(self.c_sky, self.fc, self.zeta, self.actuator_hz)
 
-    def realisation_for(self, plant: LinearModel) -> LinearModel:
-        """The block for ``plant``: :meth:`realisation` for the quarter car; for a plant with several actuator
+    def realisation_for(self, system: LinearModel) -> LinearModel:
+        """The block for ``system``: :meth:`realisation` for the quarter car; for a system with several actuator
         stations (module docstring) the local law at each, with ``c_sky`` shared equally (``c_sky/k`` at each of
         k stations), measuring that station's body point and driving its actuator."""
         __tracebackhide__ = True
-        stations = actuator_stations(plant)
+        stations = actuator_stations(system)
         if stations == (("f_act", "zd_v"),):
             return self.realisation()
         ends = {force.removeprefix("f_act_"): velocity for force, velocity in stations}
-        images = _station_images(plant, {end: (f"f_act_{end}", velocity) for end, velocity in ends.items()})
+        images = _station_images(system, {end: (f"f_act_{end}", velocity) for end, velocity in ends.items()})
         return _local(self.c_sky / len(stations), self.fc, self.zeta, self.actuator_hz, stations, images)
 
 
@@ -164,24 +164,24 @@ def mirrored_stations(block: LinearModel, images: tuple[tuple[str, str, int], ..
     return dataclasses.replace(block, mirror=mirror)
 
 
-def actuator_stations(plant: LinearModel) -> tuple[tuple[str, str], ...]:
-    """The actuator stations of ``plant`` (module docstring): ``(force input, body-point velocity output)`` per
+def actuator_stations(system: LinearModel) -> tuple[tuple[str, str], ...]:
+    """The actuator stations of ``system`` (module docstring): ``(force input, body-point velocity output)`` per
     actuator, in input order. ``ValueError`` if an actuator has no collocated velocity and acceleration outputs."""
     __tracebackhide__ = True
-    _checks.instance("plant", plant, LinearModel, "a LinearModel, e.g. railsusp_nb.side_view(railsusp_nb.MK3_COACH)")
+    _checks.instance("system", system, LinearModel, "a LinearModel, e.g. railsusp_nb.coach(railsusp_nb.MK3_COACH)")
     stations = []
-    for force in plant.inputs:
+    for force in system.inputs:
         head, _, end = force.partition("f_act")
         velocity = "zd_v" if force == "f_act" else f"zd{end}"
         acceleration = f"{velocity[:2]}d{velocity[2:]}"
-        if head or not (end == "" or end.startswith("_")) or velocity not in plant.outputs \
-                or acceleration not in plant.outputs:
+        if head or not (end == "" or end.startswith("_")) or velocity not in system.outputs \
+                or acceleration not in system.outputs:
             raise ValueError(f"input {force!r} is not an actuator with a body point this controller knows: an "
                              "actuator input is f_act (on zd_v, zdd_v) or f_act_<end> (on zd_<end>, zdd_<end>); "
-                             f"the plant's outputs: {plant.outputs}")
+                             f"the system's outputs: {system.outputs}")
         stations.append((force, velocity))
     if not stations:
-        raise ValueError("the plant has no actuator input to drive")
+        raise ValueError("the system has no actuator input to drive")
     return tuple(stations)
 
 
@@ -238,8 +238,8 @@ def _realise(c_sky: float, fc: float | None, zeta: float, actuator_hz: float | N
 
 
 @single_threaded
-def close_loop(model: LinearModel, controller: Controller) -> LinearModel:
-    """The plant ``model`` with ``controller`` closing the loop from the plant outputs it measures to the plant
+def close_loop(system: LinearModel, controller: Controller) -> LinearModel:
+    """The plant ``system`` with ``controller`` closing the loop from the plant outputs it measures to the plant
     inputs it drives. The result has no inputs left, the plant's disturbances, the plant's states then the
     controller's, and the plant's outputs (``f_act`` is now the delivered force) plus the controller's others.
 
@@ -247,13 +247,13 @@ def close_loop(model: LinearModel, controller: Controller) -> LinearModel:
     loop is not asymptotically stable (track-relative, with the package's one stability margin): such a design
     has no stationary response and its time response grows without bound."""
     __tracebackhide__ = True
-    _checks.instance("model", model, LinearModel, "a LinearModel, e.g. railsusp_nb.quarter_car(railsusp_nb.MK3)")
+    _checks.instance("system", system, LinearModel, "a LinearModel, e.g. railsusp_nb.quarter_car(railsusp_nb.MK3)")
     _checks.instance("controller", controller, Controller, "a controller with realisation(), e.g. "
                      "railsusp_nb.Skyhook(30e3)")
     for_plant = getattr(controller, "realisation_for", None)
-    block = controller.realisation() if for_plant is None else for_plant(model)
+    block = controller.realisation() if for_plant is None else for_plant(system)
     _checks.instance("controller.realisation()", block, LinearModel, "a LinearModel block")
-    closed = feedback(model, block)
+    closed = feedback(system, block)
     try:
         (delayed_relative if len(closed.tracks) > 1 else track_relative)(closed)
     except NotStableError as exc:

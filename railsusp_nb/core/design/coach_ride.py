@@ -21,7 +21,7 @@ from ..random import stationary_rms
 from ..systems import LinearModel, Response, delay_step, max_time_step, simulate, wheelset_delays
 from ..threads import single_threaded
 from ..units import G_STANDARD
-from ..vehicle import CoachParams, GradientTransition, RandomTrack, checked_transition, side_view
+from ..vehicle import CoachParams, GradientTransition, RandomTrack, checked_transition, coach
 
 __all__ = ["CoachRideQuality", "coach_ride_quality", "gradient_entry", "POSITIONS"]
 
@@ -76,7 +76,7 @@ def _system(params: CoachParams, controller: Controller | None) -> LinearModel:
     if controller is not None:
         _checks.instance("controller", controller, Controller, "None (passive) or a controller, e.g. "
                          "railsusp_nb.Skyhook(30e3) or railsusp_nb.ModalSkyhook(30e3, 2e6)")
-    plant = side_view(params)
+    plant = coach(params)
     return plant if controller is None else close_loop(plant, controller)
 
 

@@ -11,12 +11,12 @@ from .crosscheck import SimulatedRms, rms_from_psd, rms_from_simulation
 from .delayed import DelayedForm, delayed_form, delayed_relative, delayed_rms, impulse_terms, refusals
 from .delayed_spectrum import Spectrum, exact_factors, spectral_variances, spectrum, transfer
 from .pade import PadeLesson, PadeOrder, pade_coefficients, pade_factors, pade_lesson, pade_realisation, pade_variances
-from .psd import output_psd
+from .psd import output_psd, track_response
 from .stationary import TrackRelative, stationary_rms, track_relative
 
 __all__ = [
     "TrackRelative", "track_relative", "stationary_rms", "DelayedForm", "delayed_form", "delayed_relative",
     "refusals", "impulse_terms", "delayed_rms", "Spectrum", "spectrum", "exact_factors", "transfer",
-    "spectral_variances", "output_psd", "pade_coefficients", "pade_factors", "pade_realisation", "pade_variances",
-    "PadeOrder", "PadeLesson", "pade_lesson", "rms_from_psd", "SimulatedRms", "rms_from_simulation",
+    "spectral_variances", "track_response", "output_psd", "pade_coefficients", "pade_factors", "pade_realisation",
+    "pade_variances", "PadeOrder", "PadeLesson", "pade_lesson", "rms_from_psd", "SimulatedRms", "rms_from_simulation",
 ]

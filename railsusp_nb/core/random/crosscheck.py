@@ -42,26 +42,30 @@ def _stationary(system: LinearModel, outputs: tuple[str, ...], lift: np.ndarray 
 
 
 @single_threaded
-def rms_from_psd(system: LinearModel, track: RandomTrack, output: str, lift: np.ndarray | None = None) -> float:
-    """sqrt(∫₀^∞ S_y(f) df) by adaptive quadrature (scipy ``quad``), split at the natural frequency of every mode
-    so that no resonance peak is stepped over, with the tail above the last split integrated to infinity; for a
-    system on several wheelsets by the quadrature of :func:`railsusp_nb.core.random.delayed_spectrum.spectral_variances`
+def rms_from_psd(system: LinearModel, track: RandomTrack, outputs: str | tuple[str, ...],
+                 lift: np.ndarray | None = None) -> dict[str, float]:
+    """r.m.s. of ``outputs`` (a name or a sequence of names) of ``system`` on ``track``, SI units, as
+    sqrt(∫₀^∞ S_y(f) df) by adaptive quadrature (scipy ``quad``), split at the natural frequency of every mode so
+    that no resonance peak is stepped over, with the tail above the last split integrated to infinity; for a system
+    on several wheelsets by the quadrature of :func:`railsusp_nb.core.random.delayed_spectrum.spectral_variances`
     at the track's speed. Refuses what :func:`railsusp_nb.stationary_rms` refuses (``lift`` as there)."""
     __tracebackhide__ = True
     _checks.instance("system", system, LinearModel, "a LinearModel")
     _checks.instance("track", track, RandomTrack, "a RandomTrack, e.g. railsusp_nb.RandomTrack(2.5e-7, 31.0)")
-    _stationary(system, (_checks.instance("output", output, str, f"an output name, one of {system.outputs}"),), lift,
-                track)
+    outputs = _stationary(system, _checks.names("outputs", outputs, system.outputs), lift, track)
     if len(system.tracks) > 1:
         variance, _ = spectral_variances(delayed_relative(system), wheelset_delays(system, track.speed),
-                                         track.intensity, np.array([system.output_index(output)]))
-        return float(np.sqrt(variance[0]))
+                                         track.intensity, np.array([system.output_index(name) for name in outputs]))
+        return {name: float(np.sqrt(v)) for name, v in zip(outputs, variance)}
+    splits = sorted({0.0, *(m.natural_hz for m in modes(system) if m.natural_hz > 0)})
+    splits.append(10.0 * splits[-1])
+    return {name: _psd_rms(system, track, name, splits) for name in outputs}
 
+
+def _psd_rms(system: LinearModel, track: RandomTrack, output: str, splits: list[float]) -> float:
     def psd(f: float) -> float:
         return float(output_psd(system, track, output, np.array([max(f, 1e-12)]))[0])
 
-    splits = sorted({0.0, *(m.natural_hz for m in modes(system) if m.natural_hz > 0)})
-    splits.append(10.0 * splits[-1])
     total = sum(integrate.quad(psd, a, b, limit=400, epsabs=0.0, epsrel=1e-10)[0]
                 for a, b in zip(splits, splits[1:]))
     total += integrate.quad(psd, splits[-1], np.inf, limit=400, epsabs=0.0, epsrel=1e-10)[0]

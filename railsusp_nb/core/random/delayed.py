@@ -153,7 +153,7 @@ def delayed_relative(system: LinearModel) -> DelayedForm:
     :mod:`railsusp_nb.core.random.delayed` about its leading rail; :class:`NotStableError` if the vehicle on fixed rails
     is not asymptotically stable. Memoised per system (systems are immutable)."""
     __tracebackhide__ = True
-    _checks.instance("system", system, LinearModel, "a LinearModel, e.g. railsusp_nb.side_view(railsusp_nb.MK3_COACH)")
+    _checks.instance("system", system, LinearModel, "a LinearModel, e.g. railsusp_nb.coach(railsusp_nb.MK3_COACH)")
     form = _DELAYED.get(system)
     if form is None:
         form = delayed_form(system)

@@ -133,10 +133,10 @@ def pade_lesson(system: LinearModel, track: RandomTrack, orders: tuple[int, ...]
     __tracebackhide__ = True
     _checks.instance("track", track, RandomTrack, "a RandomTrack, e.g. railsusp_nb.RandomTrack(2.5e-7, 31.0)")
     _checks.instance("system", system, LinearModel, "a LinearModel on several wheelsets, e.g. "
-                     "railsusp_nb.side_view(railsusp_nb.MK3_COACH)")
+                     "railsusp_nb.coach(railsusp_nb.MK3_COACH)")
     if len(system.tracks) < 2:
         raise ValueError(f"system runs on {len(system.tracks)} wheelset(s): a Padé lesson needs delays between "
-                         "several, e.g. railsusp_nb.side_view(railsusp_nb.MK3_COACH)")
+                         "several, e.g. railsusp_nb.coach(railsusp_nb.MK3_COACH)")
     orders = tuple(_checks.integer("orders", k, minimum=1) for k in _checks.sequence("orders", orders, "orders 1 to 20"))
     if not orders or max(orders) > 20 or len(set(orders)) != len(orders):
         raise ValueError(f"orders = {orders!r}; valid: one or more different Padé orders, each 1 to 20")

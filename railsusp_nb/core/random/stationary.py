@@ -12,7 +12,7 @@ walk) and H = 0 (no white noise passes straight through); for those, with A_rel 
 σ² = c P cᵀ. The Lyapunov equation is solved by Bartels–Stewart on the real Schur form of A_rel balanced by powers
 of 2 (the kernel :mod:`railsusp_nb.core.systems.lyapunov`), which also proves stability.
 
-A vehicle on **several wheelsets** (:func:`railsusp_nb.side_view`) has one track integrator per wheelset and its
+A vehicle on **several wheelsets** (:func:`railsusp_nb.coach`) has one track integrator per wheelset and its
 wheelsets see one rail with delays τ_j = (x_1 − x_j)/V: :func:`stationary_rms` then works in the track-relative
 coordinates of :mod:`railsusp_nb.core.random.delayed` about the leading rail, with the delays of ``track.speed`` applied
 exactly (one Lyapunov solution and a matrix exponential per delay interval, the closed form there).
@@ -124,7 +124,7 @@ def stationary_rms(system: LinearModel, track: RandomTrack, outputs: str | tuple
     one) of ``system`` on ``track``, SI units, by covariance analysis in track-relative coordinates along
     ``lift`` (default: the rigid lift; see :func:`track_relative`).
 
-    A system on several wheelsets (:func:`railsusp_nb.side_view` and loops closed around it) runs front first at
+    A system on several wheelsets (:func:`railsusp_nb.coach` and loops closed around it) runs front first at
     ``track.speed``: wheelset j sees the leading wheelset's rail delayed by τ_j = (x_1 − x_j)/V, exactly (module
     docstring); ``lift`` does not apply to it.
 

@@ -26,7 +26,7 @@ __all__ = ["run"]
 #: samples per block L. The output product costs (states + inputs·L) multiply-adds per output and sample, the
 #: recursion of the starting states a few small products per block. Of the lengths 4 to 32, 16 was as fast as or
 #: faster than every other for both the quarter car and the side view (simulate of benchmarks/bench_simulate.py and
-#: bench_side_view.py, repeated: the machine's noise is 10–30 %); 4 was 50 % slower.
+#: bench_coach.py, repeated: the machine's noise is 10–30 %); 4 was 50 % slower.
 BLOCK = 16
 #: blocks of blocks in the recursion of the starting states, and the count of steps left to a plain loop
 _OUTER = 16

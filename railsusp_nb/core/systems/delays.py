@@ -25,12 +25,12 @@ def _positions(system: LinearModel) -> np.ndarray:
     the quarter car, has no positions and no delay: 0); ``ValueError`` for a system on several wheelsets without
     positions."""
     __tracebackhide__ = True
-    _checks.instance("system", system, LinearModel, "a LinearModel, e.g. railsusp_nb.side_view(railsusp_nb.MK3_COACH)")
+    _checks.instance("system", system, LinearModel, "a LinearModel, e.g. railsusp_nb.coach(railsusp_nb.MK3_COACH)")
     if not system.positions and len(system.disturbances) == 1:
         return np.zeros(1)
     if not system.positions:
         raise ValueError(f"system has disturbances {system.disturbances} but no wheelset positions (its positions "
-                         "are empty): delays need the x [m] of each, e.g. railsusp_nb.side_view(params)")
+                         "are empty): delays need the x [m] of each, e.g. railsusp_nb.coach(params)")
     return np.array([system.positions[d] for d in system.disturbances], dtype=float)
 
 
@@ -40,7 +40,7 @@ def wheelset_delays(system: LinearModel, speed: float) -> np.ndarray:
 
     >>> import railsusp_nb as rs
     >>> from railsusp_nb.core.systems.delays import wheelset_delays
-    >>> [round(tau, 4) for tau in wheelset_delays(rs.side_view(rs.MK3_COACH), 31.0).tolist()]
+    >>> [round(tau, 4) for tau in wheelset_delays(rs.coach(rs.MK3_COACH), 31.0).tolist()]
     [0.0, 0.0839, 0.5161, 0.6]
     """
     __tracebackhide__ = True
@@ -72,7 +72,7 @@ def delay_step(system: LinearModel, speed: float, max_dt: float) -> float:
 
     >>> import railsusp_nb as rs
     >>> from railsusp_nb.core.systems.delays import delay_step
-    >>> dt = delay_step(rs.side_view(rs.MK3_COACH), 31.0, 1e-3)    # the spacings 2.6, 16, 18.6 m share 0.2 m
+    >>> dt = delay_step(rs.coach(rs.MK3_COACH), 31.0, 1e-3)    # the spacings 2.6, 16, 18.6 m share 0.2 m
     >>> print(f"dt = {1e3 * dt:.4f} ms, ds = {dt * 31.0:.5f} m = 0.2 m / {0.2 / (dt * 31.0):.0f}")
     dt = 0.9217 ms, ds = 0.02857 m = 0.2 m / 7
     """

@@ -143,8 +143,8 @@ def _assign(share: np.ndarray, demand: np.ndarray, capacity: np.ndarray) -> np.n
 
 
 @single_threaded
-def modes(model: LinearModel) -> list[Mode]:
-    """Modes of ``model`` sorted by natural frequency (rigid modes first, one per rail); one entry per
+def modes(system: LinearModel) -> list[Mode]:
+    """Modes of ``system`` sorted by natural frequency (rigid modes first, one per rail); one entry per
     complex-conjugate pair, each named after the owner it lives in, on a symmetric vehicle by its shape too (module
     docstring).
 
@@ -157,16 +157,16 @@ def modes(model: LinearModel) -> list[Mode]:
     bogie: oscillatory, 7.809 Hz, damping ratio 0.248
     """
     __tracebackhide__ = True
-    _checks.instance("model", model, LinearModel, "a LinearModel, e.g. railsusp_nb.quarter_car(railsusp_nb.MK3)")
-    owners = list(dict.fromkeys(model.owners))
-    track_states = set(model.tracks.values())
-    rails = [k for k, name in enumerate(model.states) if name in track_states and not model.A[k].any()]
-    found = [Mode(eigenvalue=0j, kind="rigid", owner=model.owners[k], label=model.label(model.owners[k]),
-                  participation=MappingProxyType({o: float(o == model.owners[k]) for o in owners})) for k in rails]
-    vehicle = [k for k in range(len(model.states)) if k not in rails]
+    _checks.instance("system", system, LinearModel, "a LinearModel, e.g. railsusp_nb.quarter_car(railsusp_nb.MK3)")
+    owners = list(dict.fromkeys(system.owners))
+    track_states = set(system.tracks.values())
+    rails = [k for k, name in enumerate(system.states) if name in track_states and not system.A[k].any()]
+    found = [Mode(eigenvalue=0j, kind="rigid", owner=system.owners[k], label=system.label(system.owners[k]),
+                  participation=MappingProxyType({o: float(o == system.owners[k]) for o in owners})) for k in rails]
+    vehicle = [k for k in range(len(system.states)) if k not in rails]
     rank = {o: k for k, o in enumerate(owners)}
     if vehicle:
-        found += _vibration_modes(model, vehicle, owners, rank)
+        found += _vibration_modes(system, vehicle, owners, rank)
     return _ordered(found, rank)
 
 

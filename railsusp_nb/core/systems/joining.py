@@ -199,23 +199,23 @@ def series(first: LinearModel, second: LinearModel) -> LinearModel:
     return _interconnect((first, second), ("first", "second"))
 
 
-def feedback(plant: LinearModel, controller: LinearModel) -> LinearModel:
-    """``controller`` closed around ``plant``: the controller's inputs are the plant's outputs of the same names
-    (what it measures), the plant's inputs the controller's outputs of the same names (what it drives). Every
-    plant input must be driven. The result has the plant's states then the controller's, no inputs left (unless
-    the controller has inputs of its own that the plant does not provide, which is refused), and the plant's
+def feedback(system: LinearModel, controller: LinearModel) -> LinearModel:
+    """``controller`` closed around ``system``: the controller's inputs are the system's outputs of the same names
+    (what it measures), the system's inputs the controller's outputs of the same names (what it drives). Every
+    system input must be driven. The result has the system's states then the controller's, no inputs left (unless
+    the controller has inputs of its own that the system does not provide, which is refused), and the system's
     outputs followed by the controller's other outputs (e.g. a velocity estimate)."""
     __tracebackhide__ = True
-    plant, controller = _system("plant", plant), _system("controller", controller)
-    unmeasured = [name for name in controller.inputs if name not in plant.outputs]
+    system, controller = _system("system", system), _system("controller", controller)
+    unmeasured = [name for name in controller.inputs if name not in system.outputs]
     if unmeasured:
-        raise ValueError(f"the controller measures {unmeasured}, which the plant does not output; valid: "
-                         f"{plant.outputs}")
-    undriven = [name for name in plant.inputs if name not in controller.outputs]
+        raise ValueError(f"the controller measures {unmeasured}, which the system does not output; valid: "
+                         f"{system.outputs}")
+    undriven = [name for name in system.inputs if name not in controller.outputs]
     if undriven:
-        raise ValueError(f"the controller does not drive the plant's input(s) {undriven}; its outputs: "
+        raise ValueError(f"the controller does not drive the system's input(s) {undriven}; its outputs: "
                          f"{controller.outputs}")
-    return _interconnect((plant, controller), ("plant", "controller"))
+    return _interconnect((system, controller), ("plant", "controller"))
 
 
 def rename(system: LinearModel, *, states: Mapping[str, str] | None = None,

@@ -16,7 +16,7 @@ x_v = x̃ + S z, where x̃' = A_v x̃ + (G_v − S) ζ is driven by the rail vel
 outputs are y = C_v x̃ + (C_v S + C_r) z + H ζ. (A system whose track states are not each the pure integrator of
 its own disturbance is filtered whole.)
 
-**A vehicle on several wheelsets** (:func:`railsusp_nb.side_view`) runs front first over one rail: the input is the
+**A vehicle on several wheelsets** (:func:`railsusp_nb.coach`) runs front first over one rail: the input is the
 leading wheelset's track velocity v, and wheelset j sees it delayed by τ_j = (x_1 − x_j)/V, a whole number n_j of
 samples (the grid is chosen so: :func:`railsusp_nb.core.systems.delays.delay_step`), so that each wheelset's input is
 exactly the leading one's, shifted — no Padé, no interpolation; the blocked recursion reads each wheelset's input as
@@ -146,7 +146,7 @@ def simulate(system: LinearModel, t: np.ndarray, zd_t: np.ndarray, *, speed: flo
     the uniform grid ``t`` [s] and held between samples (zero-order hold, like ``scipy.signal.lsim(...,
     interp=False)``). Actuator inputs are zero (a closed loop computes its own).
 
-    A system on several wheelsets (:func:`railsusp_nb.side_view`) needs ``speed`` [m/s]: ``zd_t`` is then the
+    A system on several wheelsets (:func:`railsusp_nb.coach`) needs ``speed`` [m/s]: ``zd_t`` is then the
     leading wheelset's track velocity, and wheelset j sees it delayed exactly by τ_j = (x_1 − x_j)/V (module
     docstring); ``t``'s step must divide every delay (:func:`railsusp_nb.core.systems.delays.delay_step` gives one).
     The speed is given as a number because the input is already a sampled signal: pass ``track.speed`` for a

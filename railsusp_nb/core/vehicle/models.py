@@ -14,7 +14,7 @@ from . import _generated
 from .coach_params import CoachParams
 from .params import VehicleParams
 
-__all__ = ["quarter_car", "side_view"]
+__all__ = ["quarter_car", "coach"]
 
 
 def _from_generated(function, signature: dict, params: VehicleParams | CoachParams,
@@ -59,7 +59,7 @@ def _quarter_car(params: VehicleParams) -> LinearModel:
     return _from_generated(_generated.quarter_car, _generated.QUARTER_CAR, params)
 
 
-def side_view(params: CoachParams) -> LinearModel:
+def coach(params: CoachParams) -> LinearModel:
     """The whole coach in side view with parameters ``params`` (e.g. :data:`railsusp_nb.MK3_COACH` or
     :data:`railsusp_nb.MANCHESTER_BENCHMARK`): body bounce and pitch, two bogies in bounce and pitch, an
     Oda–Nishimura air spring (or, for a coach without one, a simple secondary) at each bogie, four wheelsets on rigid
@@ -68,23 +68,23 @@ def side_view(params: CoachParams) -> LinearModel:
     Inputs ``f_act_front``, ``f_act_rear`` [N], each acting +on the body point above its bogie and −on the bogie
     centre; disturbances ``zd_t1 … zd_t4`` [m/s], the rail velocity under each wheelset, front to rear, at the
     ``positions`` x_j = l + a, l − a, −l + a, −l − a [m]; outputs as listed in
-    :data:`railsusp_nb.symbolic.network.SIDE_VIEW` (``zdd_c``, ``zdd_front``, ``zdd_rear``, ``thdd_c``,
+    :data:`railsusp_nb.symbolic.network.COACH` (``zdd_c``, ``zdd_front``, ``zdd_rear``, ``thdd_c``,
     ``defl_front``, ``defl_rear``, ``defl_p1 … defl_p4``, ``f_act_front``, ``f_act_rear``, …). On a track, wheelset j
     sees the leading wheelset's rail delayed by τ_j = (x_1 − x_j)/V: :func:`railsusp_nb.stationary_rms` and
     :func:`railsusp_nb.simulate` apply those delays exactly.
 
     >>> import railsusp_nb as rs
-    >>> coach = rs.side_view(rs.MK3_COACH)
+    >>> coach = rs.coach(rs.MK3_COACH)
     >>> coach.disturbances, [coach.positions[d] for d in coach.disturbances]
     (('zd_t1', 'zd_t2', 'zd_t3', 'zd_t4'), [9.3, 6.7, -6.7, -9.3])
     """
     __tracebackhide__ = True
     _checks.instance("params", params, CoachParams, "a CoachParams, e.g. railsusp_nb.MK3_COACH.replace(c_rz=2e4)")
-    return _side_view(params)
+    return _coach(params)
 
 
 @functools.lru_cache(maxsize=512)
-def _side_view(params: CoachParams) -> LinearModel:
-    name = "side_view" if params.secondary == "air spring" else "side_view_simple"
+def _coach(params: CoachParams) -> LinearModel:
+    name = "coach" if params.secondary == "air spring" else "coach_simple"
     return _from_generated(getattr(_generated, name), getattr(_generated, name.upper()), params,
                            params.wheelset_positions)

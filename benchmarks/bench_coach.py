@@ -1,6 +1,6 @@
 """The whole coach in side view, each measurement against its baseline in the same run.
 
-Run: .venv/bin/python benchmarks/bench_side_view.py
+Run: .venv/bin/python benchmarks/bench_coach.py
 Targets (issue 14): one side-view design point (all r.m.s. with exact delays) <= 5 ms; the coach panel's update
 <= 100 ms; simulate with delays >= 50x scipy.signal.lsim on the same input.
 
@@ -39,7 +39,7 @@ TRACK = rs.RandomTrack(2.5e-7, 31.0)
 def design_point() -> None:
     print("one design point: local practical skyhook (a new c_sky on every call), r.m.s. with exact delays")
     for name, params in (("MK3_COACH", rs.MK3_COACH), ("MANCHESTER_BENCHMARK", rs.MANCHESTER_BENCHMARK)):
-        plant = rs.side_view(params)
+        plant = rs.coach(params)
         gains = iter(np.linspace(20e3, 60e3, 100_000))
         print(f"  {name}:")
         ride = threads_row("  ride_quality (7 r.m.s.: 3 positions, 2 deflections, 2 forces)",
@@ -78,11 +78,11 @@ def panel_update() -> None:
 
     def replot() -> None:
         controller = rs.ModalSkyhook(40e3, 2e6, fc=0.1, zeta=0.7)
-        system = rs.close_loop(rs.side_view(rs.MK3_COACH), controller)
+        system = rs.close_loop(rs.coach(rs.MK3_COACH), controller)
         rs.ride_quality(rs.MK3_COACH, None, TRACK)
         rs.ride_quality(rs.MK3_COACH, controller, TRACK)
         fig, (ax_psd, ax_grad) = plt.subplots(2, 1, figsize=(8.4, 6.4), dpi=80, layout="constrained")
-        for model in (rs.side_view(rs.MK3_COACH), system):
+        for model in (rs.coach(rs.MK3_COACH), system):
             for output in ("zdd_c", "zdd_front", "zdd_rear"):
                 ax_psd.loglog(f, rs.output_psd(model, TRACK, output, f))
         for c in (None, controller):
@@ -108,7 +108,7 @@ def simulate_against_lsim() -> None:
                                      ("MK3_COACH, passive", rs.MK3_COACH, None),
                                      ("MANCHESTER_BENCHMARK, local skyhook 30 kN s/m", rs.MANCHESTER_BENCHMARK,
                                       rs.Skyhook(30e3))):
-        plant = rs.side_view(params)
+        plant = rs.coach(params)
         system = plant if controller is None else rs.close_loop(plant, controller)
         shifts = whole_sample_shifts(wheelset_delays(system, speed), dt)
         U = np.zeros((t.size, len(shifts)))

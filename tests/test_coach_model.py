@@ -11,12 +11,12 @@ import railsusp_nb as rs
 from railsusp_nb.core.systems import interconnect, rename, with_outputs
 from railsusp_nb.core.vehicle import COACH_RANGES, coach_from_quarter_car
 from railsusp_nb.symbolic import derive
-from railsusp_nb.symbolic.network import SIDE_VIEW, SIDE_VIEW_SIMPLE
+from railsusp_nb.symbolic.network import COACH, COACH_SIMPLE
 
 COACHES = [rs.MK3_COACH, rs.MANCHESTER_BENCHMARK]
 
 
-@pytest.mark.parametrize("network", [SIDE_VIEW, SIDE_VIEW_SIMPLE], ids=["air spring", "simple"])
+@pytest.mark.parametrize("network", [COACH, COACH_SIMPLE], ids=["air spring", "simple"])
 def test_the_derivation_lifts_every_vertical_coordinate_and_no_rotation(network):
     """The rigid lift on a raised rail: bounce coordinates and mid-points 1, pitch angles 0, velocities 0."""
     lift = dict(zip(derive.state_space(network).states, derive.rigid_lift(network)))
@@ -27,7 +27,7 @@ def test_the_derivation_lifts_every_vertical_coordinate_and_no_rotation(network)
 
 @pytest.mark.parametrize("params", COACHES, ids=["MK3_COACH", "MANCHESTER_BENCHMARK"])
 def test_side_view_model_carries_roles_tracks_and_wheelset_positions(params):
-    model = rs.side_view(params)
+    model = rs.coach(params)
     assert model.disturbances == ("zd_t1", "zd_t2", "zd_t3", "zd_t4")
     assert dict(model.tracks) == {f"zd_t{j}": f"z_t{j}" for j in range(1, 5)}
     assert [model.positions[d] for d in model.disturbances] == list(params.wheelset_positions)
@@ -41,7 +41,7 @@ def test_side_view_model_carries_roles_tracks_and_wheelset_positions(params):
     vehicle = np.setdiff1d(np.arange(len(model.states)), rails)
     assert np.sum(np.abs(np.linalg.eigvals(model.A)) < 1e-9) == 4
     assert np.linalg.eigvals(model.A[np.ix_(vehicle, vehicle)]).real.max() < 0
-    assert model.params is params and rs.side_view(params) is model      # cached: immutable
+    assert model.params is params and rs.coach(params) is model      # cached: immutable
 
 
 def test_the_side_view_matrices_are_newtons_law_by_hand():
@@ -49,7 +49,7 @@ def test_the_side_view_matrices_are_newtons_law_by_hand():
     derivation): body bounce and pitch on two secondaries at ±l, bogie pitch on two primaries at ±a, and a front
     rail's push on the front bogie. 1e-12 relative: each entry is a few floating-point operations."""
     p = rs.MANCHESTER_BENCHMARK
-    m = rs.side_view(p)
+    m = rs.coach(p)
 
     def entry(rate, state):
         return m.A[m.state_index(rate), m.state_index(state)]
@@ -73,7 +73,7 @@ def test_the_side_view_matrices_are_newtons_law_by_hand():
 def test_the_air_spring_coach_is_the_quarter_car_network_at_each_bogie():
     """MK3_COACH's front air spring: the mid-point's rate equals the quarter car's with the body point above the
     bogie in place of the body (per-bogie values are half the totals, which leaves k/c unchanged)."""
-    coach, quarter = rs.side_view(rs.MK3_COACH), rs.quarter_car(rs.MK3)
+    coach, quarter = rs.coach(rs.MK3_COACH), rs.quarter_car(rs.MK3)
     row_c, row_q = coach.A[coach.state_index("z_m1")], quarter.A[quarter.state_index("z_mp")]
     l = rs.MK3_COACH.l
     assert row_c[coach.state_index("z_m1")] == pytest.approx(row_q[quarter.state_index("z_mp")], rel=1e-14)
@@ -117,11 +117,11 @@ def test_coach_ranges_share_the_quarter_cars_and_the_builder_checks_its_geometry
     with pytest.raises(ValueError, match="body_length"):
         coach_from_quarter_car(rs.MK3, 8.0, 1.3, 10.0)
     with pytest.raises(TypeError, match="params = .* valid: a CoachParams"):
-        rs.side_view(rs.MK3)
+        rs.coach(rs.MK3)
 
 
 def test_positions_are_validated_and_carried_through_every_interconnection():
-    model = rs.side_view(rs.MK3_COACH)
+    model = rs.coach(rs.MK3_COACH)
     with pytest.raises(ValueError, match="positions"):
         dataclasses.replace(model, positions={"zd_t1": 9.3})
     with pytest.raises(ValueError, match="positions"):
@@ -133,7 +133,7 @@ def test_positions_are_validated_and_carried_through_every_interconnection():
     for system in (closed, weighted, rename(closed, outputs={"zdd_c": "acc"}),
                    with_outputs(closed, {"pitch_ends": {"zdd_front": 1.0, "zdd_rear": -1.0}})):
         assert dict(system.positions) == dict(model.positions)
-    other = dataclasses.replace(rs.side_view(rs.MANCHESTER_BENCHMARK), positions=dict(model.positions))
+    other = dataclasses.replace(rs.coach(rs.MANCHESTER_BENCHMARK), positions=dict(model.positions))
     shifted = rename(dataclasses.replace(other, positions={**model.positions, "zd_t1": 0.0}),
                      states={s: f"{s}_other" for s in other.states if not s.startswith("z_t")},
                      outputs={o: f"{o}_other" for o in other.outputs}, inputs={i: f"{i}_other" for i in other.inputs})
