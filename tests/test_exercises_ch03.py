@@ -1,14 +1,18 @@
-"""The checked exercises of notebook 03: each right answer is what the chapter computes, by a second, independent
-method where one exists, and a wrong answer gets "not yet" with the hint."""
+"""The checked exercises of notebook 03: each expected answer against an independent value — the spectrum's
+formula and a long seeded sample, SciPy's Lyapunov solver on the model's matrices (what the student is asked to
+do), and the PSD integral of the force balances of tests/exercise_references.py — and a wrong answer gets "not
+yet" with the hint."""
 
 from __future__ import annotations
 
+import math
 import re
 
 import numpy as np
 import pytest
 from scipy.linalg import solve_continuous_lyapunov
 
+import exercise_references as ref
 import railsusp_nb as rs
 from railsusp_nb.exercises import ch03, grade
 from railsusp_nb.paper import PAPER_OPERATING_POINT as OP
@@ -16,33 +20,46 @@ from exercise_support import cell, check_verdicts, printed
 
 NOTEBOOK = "03_random_track.ipynb"
 TRACK = rs.RandomTrack(OP.A_r, OP.speed)
+HAND = ref.quarter_car(rs.MK3)
 
 
-def test_the_sampled_spread_is_that_of_a_long_sample():
-    # 4e5 samples: the sample std has a relative standard error of 1/sqrt(2 n) ~ 1e-3, so 5e-3 is five of them
+def _pct_g(acc: float) -> float:
+    return 100 * acc / rs.G_STANDARD
+
+
+def test_03_1_the_sampled_spread_by_the_formula_and_by_a_long_sample():
+    # the formula: held white noise of one-sided PSD (2π)² A_r V has the variance S/(2 dt); a few roundings apart
+    assert ch03.sampled_velocity_std() == pytest.approx(
+        math.sqrt(ref.velocity_psd(OP.A_r, OP.speed) / (2 * ch03.SAMPLE_TIME)), rel=1e-12)
+    # what the student draws: 4e5 samples, whose std has a relative standard error 1/sqrt(2 n) ~ 1.1e-3; 5e-3 is
+    # between four and five of them (the seed is fixed, so the draw is too)
     t = rs.time_grid(100.0, ch03.SAMPLE_TIME)
     assert TRACK.sample_velocity(t, seed=7).std() == pytest.approx(ch03.sampled_velocity_std(), rel=5e-3)
-    # and the chapter's 1 ms sample: twice the step, 1/sqrt(2) of the spread
+    # the chapter's 1 ms sample of 1e5 points, printed to three decimals: three standard errors and the rounding
     shown = float(re.search(r"velocity std ([\d.]+) m/s", printed(NOTEBOOK, "cell-05")).group(1))
-    assert shown == pytest.approx(ch03.sampled_velocity_std(1e-3), abs=2e-3)
+    expected = ch03.sampled_velocity_std(1e-3)
+    assert shown == pytest.approx(expected, abs=3 * expected / math.sqrt(2 * 1e5) + 5e-4)
 
 
-def test_the_rms_scales_with_the_square_root_of_the_speed():
-    # white input: the output variance is proportional to the PSD, hence to V (an independent argument)
-    assert ch03.acc_at_speed(ch03.FAST) == pytest.approx(ch03.passive_acc() * np.sqrt(ch03.FAST / OP.speed),
-                                                         rel=1e-12)
+def test_03_2_the_rms_at_50_m_s_by_the_psd_integral_of_the_force_balances():
+    by_psd = _pct_g(ref.rms(HAND.acc, OP.A_r, ch03.FAST))
+    assert ch03.acc_at_speed(ch03.FAST) == pytest.approx(by_psd, rel=ref.RMS_RTOL)
+    # and the prediction the chapter asks for: white input, so the r.m.s. grows with the square root of V
+    at_31 = _pct_g(ref.rms(HAND.acc, OP.A_r, OP.speed))
+    assert by_psd == pytest.approx(at_31 * math.sqrt(ch03.FAST / OP.speed), rel=ref.RMS_RTOL)
 
 
-def test_the_lyapunov_answer_is_scipy_s_and_the_psd_integral_s():
+def test_03_3_the_lyapunov_answer_is_scipy_s_and_the_psd_integral_s():
+    # what the student does: SciPy's Lyapunov solver on the model's matrices without the track state
     model = rs.quarter_car(rs.MK3)
     keep = [i for i, s in enumerate(model.states) if s != "z_t"]
     g = (model.G[:, 0] - model.lift)[keep]
     P = solve_continuous_lyapunov(model.A[np.ix_(keep, keep)], -TRACK.intensity * np.outer(g, g))
     c = model.C[model.output_index("zdd_v"), keep]
-    by_hand = 100 * np.sqrt(c @ P @ c) / rs.G_STANDARD
-    by_psd = 100 * rs.rms_from_psd(model, TRACK, "zdd_v") / rs.G_STANDARD
-    assert ch03.passive_acc() == pytest.approx(by_hand, rel=1e-9)
-    assert ch03.passive_acc() == pytest.approx(by_psd, rel=1e-9)
+    by_scipy = _pct_g(math.sqrt(c @ P @ c))
+    # two backward-stable Lyapunov solvers (Bartels-Stewart both) on one well-damped five-state system: round-off
+    assert ch03.passive_acc() == pytest.approx(by_scipy, rel=1e-9)
+    assert ch03.passive_acc() == pytest.approx(_pct_g(ref.rms(HAND.acc, OP.A_r, OP.speed)), rel=ref.RMS_RTOL)
     assert "r.m.s. body acceleration 1.2013 %g" in printed(NOTEBOOK, "ex-3-3-solution")
 
 
