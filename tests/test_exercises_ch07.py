@@ -1,38 +1,40 @@
-"""The checked exercises of notebook 07: each expected answer agrees with an independent computation of what the
-chapter asks, and a wrong answer gets "not yet" with the hint."""
+"""The checked exercises of notebook 07: each expected answer against an independent value — the PSD integral of
+the force balances of tests/exercise_references.py with EN 12299's W_b and Sperling's B(f) written from their
+formulas — and a wrong answer gets "not yet" with the hint."""
 
-import numpy as np
 import pytest
 from exercise_support import check_verdicts
 
+import exercise_references as ref
 import railsusp_nb as rs
-from railsusp_nb.exercises import EXERCISES
+from railsusp_nb.exercises import EXERCISES, ch07
+from railsusp_nb.paper import PAPER_OPERATING_POINT as OP
 
-TRACK = rs.RandomTrack(2.5e-7, 31.0)
-PLANT = rs.quarter_car(rs.MK3)
-F = np.logspace(-2, 3, 20001)
+
+def _skyhook(actuator_hz=None) -> ref.End:
+    return ref.quarter_car(rs.MK3, ref.skyhook(OP.best_c_sky, OP.fc, OP.zeta, actuator_hz))
+
+
+def _wb_rms(end: ref.End) -> float:
+    return ref.rms(lambda f: ref.w_b(f) * end.acc(f), OP.A_r, OP.speed)
 
 
 def test_07_1_the_weighted_rms_by_a_psd_integral():
     check_verdicts("07.1", wrong=1.201)          # the unweighted figure
-    wb = EXERCISES["07.1"].expected()
-    integral = np.sqrt(np.trapezoid(rs.weighting_gain("Wb", F) ** 2 * rs.output_psd(PLANT, TRACK, "zdd_v", F), F))
-    # trapezoid on 20 001 log-spaced points: 3e-8 relative (checked against 2 001 points, 3e-6)
-    assert wb == pytest.approx(100 * integral / rs.G_STANDARD, rel=1e-6)
+    by_psd = 100 * _wb_rms(ref.quarter_car(rs.MK3)) / rs.G_STANDARD
+    assert EXERCISES["07.1"].expected() == pytest.approx(by_psd, rel=ref.WEIGHTED_RMS_RTOL)
 
 
-def test_07_2_the_slow_actuator_s_cost_through_the_weighted_system():
+def test_07_2_the_slow_actuator_s_cost_by_psd_integrals():
     check_verdicts("07.2", wrong=5.0)          # the unweighted loss
-    loss = EXERCISES["07.2"].expected()
-    slow = rs.close_loop(PLANT, rs.Skyhook(30e3, 0.1, 0.7, actuator_hz=1.0))
-    ideal = rs.close_loop(PLANT, rs.Skyhook(30e3, 0.1, 0.7))
-    by_system = 100 * (rs.weighted_rms(slow, TRACK, "Wb") / rs.weighted_rms(ideal, TRACK, "Wb") - 1)
-    assert loss == pytest.approx(by_system, rel=1e-9)
-    assert 0 < loss < 10
+    by_psd = 100 * (_wb_rms(_skyhook(ch07.SLOW_ACTUATOR_HZ)) / _wb_rms(_skyhook()) - 1)
+    # 100 (a/a0 − 1) with a and a0 each good to WEIGHTED_RMS_RTOL: an absolute error of 100 · 2 · that [%]
+    assert EXERCISES["07.2"].expected() == pytest.approx(by_psd, abs=200 * ref.WEIGHTED_RMS_RTOL)
+    assert 0 < by_psd < 10
 
 
 def test_07_3_sperling_s_index_by_a_psd_integral():
     check_verdicts("07.3", wrong=1.81)           # the passive vehicle's
-    wz = EXERCISES["07.3"].expected()
-    closed = rs.close_loop(PLANT, rs.Skyhook(30e3, 0.1, 0.7, actuator_hz=5.0))
-    assert wz == pytest.approx(rs.sperling_index_from_psd(F, rs.output_psd(closed, TRACK, "zdd_v", F)), rel=1e-6)
+    by_psd = ref.sperling_wz(_skyhook(ch07.REAL_ACTUATOR_HZ).acc, OP.A_r, OP.speed)
+    # W_z = (2 ∫ B² S)^0.15 takes 0.15 of the mean square's relative error, twice the r.m.s.'s
+    assert EXERCISES["07.3"].expected() == pytest.approx(by_psd, rel=0.3 * ref.WEIGHTED_RMS_RTOL)

@@ -1,5 +1,6 @@
 """The exercise of notebook 07's section on recordings: its expected answer is the hand computation the solution
-shows, a wrong answer gets "not yet" with the hint."""
+shows, with W_b from the standard's formula (tests/exercise_references.py), and a wrong answer gets "not yet" with
+the hint."""
 
 from __future__ import annotations
 
@@ -7,12 +8,13 @@ import math
 
 import pytest
 
-import railsusp_nb as rs
+import exercise_references as ref
 from railsusp_nb.exercises import EXERCISES, ch07_recorded as ex, grade
 
 
 def _by_hand() -> float:
-    return 6 * ex.TONE_AMPLITUDE / math.sqrt(2) * float(rs.weighting_gain("Wb", ex.TONE_HZ))
+    # |W_b| from EN 12299's formula written in the tests, not the package's filter
+    return 6 * ex.TONE_AMPLITUDE / math.sqrt(2) * abs(ref.w_b(ex.TONE_HZ))
 
 
 def test_expected_is_the_hand_computation():
@@ -25,6 +27,6 @@ def test_expected_is_the_hand_computation():
 
 def test_the_solution_is_right_and_a_wrong_answer_gets_the_hint():
     assert grade(ex.KEY, _by_hand()).right
-    wrong = grade(ex.KEY, 6 * ex.TONE_AMPLITUDE * float(rs.weighting_gain("Wb", ex.TONE_HZ)))     # forgot the √2
+    wrong = grade(ex.KEY, math.sqrt(2) * _by_hand())     # forgot the √2
     assert wrong.status == "wrong" and "Hint: a sinusoid of amplitude A has the r.m.s. A/√2" in wrong.message
     assert grade(ex.KEY, None).status == "unanswered"
