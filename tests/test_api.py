@@ -6,6 +6,8 @@ takes one, then the ``track``; a function that builds its own controllers from g
 takes the track second. A track carries its speed: no function takes both."""
 
 import inspect
+import tokenize
+from pathlib import Path
 
 import pytest
 
@@ -72,3 +74,60 @@ def test_the_whole_coach_has_one_name():
     names = [name for module in MODULES.values() for name in module.__all__]
     assert not [name for name in names if "side_view" in name.lower()], "the whole coach is `coach` in names"
     assert rs.coach(rs.MK3_COACH).params is rs.MK3_COACH
+
+
+UNSTABLE_QUARTER_CAR = [rs.Skyhook(3e6, fc=0.1, zeta=0.7), rs.Skyhook(300e3, fc=1.0)]
+TRACK = rs.RandomTrack(2.5e-7, 31.0)
+
+
+def _message(call) -> str:
+    with pytest.raises(rs.NotStableError) as info:
+        call()
+    return str(info.value)
+
+
+@pytest.mark.parametrize("controller", UNSTABLE_QUARTER_CAR, ids=repr)
+def test_an_unstable_design_gets_one_message_whichever_path_finds_it(controller):
+    paths = {
+        "ride_quality (closed form in the design's coordinates)": lambda: rs.ride_quality(rs.MK3, controller, TRACK),
+        "close_loop": lambda: rs.close_loop(rs.quarter_car(rs.MK3), controller),
+        "gradient_peak": lambda: rs.gradient_peak(rs.MK3, controller, TRACK),
+        "noisy_ride_quality": lambda: rs.noisy_ride_quality(rs.MK3, controller, TRACK, rs.SensorNoise()),
+        "margins (the loop cut at the actuator)": lambda: rs.margins(rs.quarter_car(rs.MK3), controller),
+    }
+    messages = {name: _message(call) for name, call in paths.items()}
+    assert len(set(messages.values())) == 1, messages
+    message = messages["close_loop"]
+    assert message.startswith(f"controller = {controller!r} makes the loop unstable: ")
+    assert "not asymptotically stable: eigenvalue" in message and "valid: " in message
+
+
+def test_an_unstable_coach_design_gets_the_same_message_on_every_path():
+    controller = rs.ModalSkyhook(5e6, 5e8, fc=1.0, zeta=0.7)
+    paths = [lambda: rs.ride_quality(rs.MK3_COACH, controller, TRACK),
+             lambda: rs.close_loop(rs.coach(rs.MK3_COACH), controller),
+             lambda: rs.gradient_entry(rs.MK3_COACH, controller, TRACK)]
+    messages = {_message(call) for call in paths}
+    assert len(messages) == 1 and next(iter(messages)).startswith(f"controller = {controller!r} makes the loop")
+
+
+def _code_tokens(path):
+    with open(path, "rb") as f:
+        return [t for t in tokenize.tokenize(f.readline) if t.type not in (tokenize.STRING, tokenize.COMMENT)]
+
+
+def test_display_units_are_converted_in_one_place():
+    """%g is 100 · a / G_STANDARD in core/units.py only; every result, figure and sentence calls its conversions, so
+    that the display units cannot drift apart (a copy with 9.81, or a figure in m/s² labelled %g)."""
+    package = Path(rs.__file__).parent
+    units = package / "core" / "units.py"
+    found = []
+    for path in sorted(package.rglob("*.py")):
+        if path == units:
+            continue
+        tokens = _code_tokens(path)
+        for before, token in zip(tokens, tokens[1:]):
+            by_hand = (before.string == "/" and token.string == "G_STANDARD") or token.string.startswith("9.8")
+            if by_hand:
+                found.append(f"{path.relative_to(package)}:{token.start[0]}")
+    assert found == [], "convert with railsusp_nb.core.units (in_pct_g, display_property)"

@@ -360,7 +360,7 @@ def test_skyhook_front_refuses_a_label_that_is_not_a_string(label):
 def test_destabilising_gains_are_refused_with_the_eigenvalue():
     K = rs.h2_bound(rs.MK3, TRACK, 8.288e-3).controller.K
     bad = rs.StateFeedback(-1e9 * np.abs(K), rs.MK3)
-    # close_loop's message is the package's shared one (stationary.py): it names the eigenvalue
+    # the one message of an unstable loop, whichever path finds it: the controller and the eigenvalue
     _refused(lambda: rs.close_loop(PLANT, bad), rs.NotStableError, "eigenvalue")
     # the entry points of the bound name the controller as well
     _refused(lambda: rs.gradient_settled(rs.MK3, bad), rs.NotStableError, "controller = StateFeedback(K=",

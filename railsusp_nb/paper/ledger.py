@@ -12,7 +12,7 @@ from ..core.control import Skyhook, close_loop
 from ..core.design import RideQuality, ride_quality, stability_limit
 from ..core.random import stationary_rms
 from ..core.systems import LinearModel, modes, simulate
-from ..core.units import G_STANDARD
+from ..core.units import in_pct_g
 from ..core.vehicle import MK3, RandomTrack, VehicleParams, quarter_car, step_velocity, time_grid
 from .experiments import GradientResult, gradient_test, optimum_gain, step_test
 from .hypotheses import (MisSignedSkyhook, PrintedSkyhook, checked_track, lifted_equilibrium, open_loop_ride_quality,
@@ -227,7 +227,7 @@ def _random_track_claims(p: VehicleParams, track: RandomTrack, fast: RandomTrack
         Claim("Table 2: passive acceleration", f"{PAPER_PASSIVE.acc_pct_g:.3f} %g", _pct(passive), "Assumed",
               f"not reproduced; V = {fast.speed:.1f} gives {_pct(passive_fast)} "
               f"({100 * abs(passive_fast.acc_pct_g / PAPER_PASSIVE.acc_pct_g - 1):.1f} % off); the printed eq. (1) "
-              f"gives {100 * eq1_acc / G_STANDARD:.3f} %g"),
+              f"gives {in_pct_g(eq1_acc):.3f} %g"),
         Claim("Table 2: passive deflection", f"{PAPER_PASSIVE.defl_mm:.1f} mm", _mm(passive), "Assumed",
               f"not reproduced; V = {fast.speed:.1f} gives {_mm(passive_fast)}; the printed eq. (1) has no "
               f"stationary value ({len(drift[0].per_seed)} seeded runs: "

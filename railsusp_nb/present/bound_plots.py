@@ -13,17 +13,13 @@ from ..core.bound import BoundFront, NoiseSweep, RecoveryRow, SensorNoise, Skyho
 from ..core.control import Controller, close_loop
 from ..core.design import RideQuality
 from ..core.systems import max_time_step, simulate
-from ..core.units import G_STANDARD
+from ..core.units import in_pct_g
 from ..core.vehicle import GradientTransition, RandomTrack, VehicleParams, checked_transition, quarter_car
 from .figure_marks import acc_label
 
 __all__ = ["plot_fronts", "plot_force", "plot_gradient_catch", "plot_noise_sweep", "plot_recovery"]
 
 _BOUND_STYLES = ("-", "--", "-.", ":", (0, (6, 2, 1, 2, 1, 2)))
-
-
-def _pct_g(acc: object) -> np.ndarray:
-    return 100.0 * np.asarray(acc) / G_STANDARD
 
 
 def _legend_outside(ax: plt.Axes) -> None:
@@ -38,17 +34,17 @@ def plot_fronts(bounds: Sequence[BoundFront], skyhooks: Sequence[SkyhookFront],
     for front, style in zip(bounds, _BOUND_STYLES):
         label = ("H2 bound, no force limit" if front.force_rms is None
                  else f"H2 bound, r.m.s. force ≤ {front.force_rms / 1e3:g} kN")
-        ax.plot(1e3 * front.budget, _pct_g(front.acc), linestyle=style, color="k", lw=2.2 if style == "-" else 1.4,
+        ax.plot(1e3 * front.budget, in_pct_g(front.acc), linestyle=style, color="k", lw=2.2 if style == "-" else 1.4,
                 label=label)
     for s in skyhooks:
-        ax.plot(1e3 * s.defl, _pct_g(s.acc), lw=1.0, label=s.label.replace("f_c", "$f_c$"))
+        ax.plot(1e3 * s.defl, in_pct_g(s.acc), lw=1.0, label=s.label.replace("f_c", "$f_c$"))
     for (name, ride), marker in zip(references, ("s", "o", "D", "^")):
         ax.plot(ride.defl_mm, ride.acc_pct_g, marker, color="k", ms=8, mfc="none", mew=1.5, zorder=5, label=name)
     ax.set_yscale("log")
     ax.set_xlim(0.0, 21.0)
     # from just below the lowest bound to twice the worst reference: the soft families' far ends leave the frame
     lowest = min(np.nanmin(front.acc) for front in bounds)
-    ax.set_ylim(0.8 * _pct_g(lowest), 2.0 * max(ride.acc_pct_g for _, ride in references))
+    ax.set_ylim(0.8 * in_pct_g(lowest), 2.0 * max(ride.acc_pct_g for _, ride in references))
     ax.set_xlabel(r"r.m.s. secondary deflection $z_v - z_b$ (bound: its budget) [mm]")
     ax.set_ylabel(acc_label())
     ax.set_title("The H2 bound and the skyhook families on the random track")
@@ -97,11 +93,11 @@ def plot_noise_sweep(nominal: SensorNoise, sweep: NoiseSweep, skyhook_noisy: Seq
     fig, ax = plt.subplots(figsize=(7.5, 4.2))
     x = nominal.acc_ug * sweep.factors
     ok = sweep.feasible
-    ax.semilogx(x[ok], _pct_g(sweep.acc[ok]), "o-", zorder=3, label="LQG at the skyhook's r.m.s. deflection")
+    ax.semilogx(x[ok], in_pct_g(sweep.acc[ok]), "o-", zorder=3, label="LQG at the skyhook's r.m.s. deflection")
     ax.semilogx(x, [r.acc_pct_g for r in skyhook_noisy], "s--", zorder=3,
                 label="skyhook 30 kN·s/m with the same accelerometer")
-    ax.axhline(_pct_g(bound_acc), color="k", lw=2, label="H2 bound (noise-free state)")
-    ax.axhline(_pct_g(skyhook_acc), color="0.5", lw=1, label="skyhook, noise-free accelerometer")
+    ax.axhline(in_pct_g(bound_acc), color="k", lw=2, label="H2 bound (noise-free state)")
+    ax.axhline(in_pct_g(skyhook_acc), color="0.5", lw=1, label="skyhook, noise-free accelerometer")
     ax.axvline(nominal.acc_ug, color="0.7", ls=":", label="nominal sensors")
     ax.set_xlabel(r"accelerometer noise density [µg/$\sqrt{\mathrm{Hz}}$] (deflection sensor scaled alike)")
     ax.set_ylabel(acc_label())
@@ -118,7 +114,7 @@ def plot_recovery(rows: Sequence[RecoveryRow], skyhook_acc: float) -> Figure:
     x = [r.recovery if r.recovery > 0 else min(positive) / 10.0 for r in rows]
     left.semilogx(x, [r.acc_pct_g for r in rows], "o-", zorder=3, label="nominal plant")
     left.semilogx(x, [r.worst_acc_pct_g for r in rows], "s--", zorder=3, label="worst stable case, ±20 % $m_b$, $k_{sz}$")
-    left.axhline(_pct_g(skyhook_acc), color="0.5", label="skyhook 30 kN·s/m")
+    left.axhline(in_pct_g(skyhook_acc), color="0.5", label="skyhook 30 kN·s/m")
     left.set_xlabel(r"fictitious actuator-noise intensity [N²·s] (leftmost: none)")
     left.set_ylabel(acc_label())
     left.set_title("What recovery costs")

@@ -12,7 +12,7 @@ from matplotlib.patches import Rectangle
 from ..core.design import POSITIONS
 from ..core.random import PadeLesson, output_psd, track_response
 from ..core.systems import LinearModel, Response, modes
-from ..core.units import G_STANDARD
+from ..core.units import in_pct_g
 from ..core.vehicle import CoachParams, RandomTrack, geometric_filters, coach
 from .figure_marks import acc_label
 
@@ -80,7 +80,7 @@ def plot_speed_sweep(speeds: np.ndarray, rides: dict[str, dict[str, list]], ax: 
     ``{position: [acceleration in m/s² per speed]}``; designs are told apart by line style."""
     for (design, by_position), ls in zip(rides.items(), ("-", "--", ":")):
         for position, values in by_position.items():
-            ax.plot(speeds, 100 * np.asarray(values) / G_STANDARD, ls=ls, color=POSITION_COLOURS[position], lw=1.3,
+            ax.plot(speeds, in_pct_g(np.asarray(values)), ls=ls, color=POSITION_COLOURS[position], lw=1.3,
                     label=f"{position}, {design}")
     ax.set_xlabel("speed $V$ [m/s]")
     ax.set_ylabel(acc_label("r.m.s. floor acceleration", symbol=r"\ddot z"))
@@ -94,7 +94,7 @@ def plot_gain_map(c_bounce: np.ndarray, c_pitch: np.ndarray, worst: np.ndarray, 
     c_pitch = c l² and labelled design points ``markers`` (label → (c_bounce, c_pitch))."""
     fig, ax = plt.subplots(figsize=(7.6, 5.4))
     X, Y = np.meshgrid(c_bounce / 1e3, c_pitch / 1e6)
-    filled = ax.contourf(X, Y, 100 * worst / G_STANDARD, levels=14, cmap="viridis")
+    filled = ax.contourf(X, Y, in_pct_g(worst), levels=14, cmap="viridis")
     fig.colorbar(filled, ax=ax, label=acc_label("worst r.m.s. floor acceleration, front or rear", symbol=r"\ddot z"))
     ax.contourf(X, Y, (~feasible).astype(float), levels=[0.5, 1.5], colors="none", hatches=["///"])
     ax.contour(X, Y, feasible.astype(float), levels=[0.5], colors="w", linewidths=1.2)

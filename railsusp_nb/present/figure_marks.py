@@ -14,10 +14,9 @@ from matplotlib.axis import Axis
 from matplotlib.collections import PolyCollection
 from matplotlib.ticker import FixedLocator, FuncFormatter, NullFormatter
 
-from ..core.units import G_STANDARD
 from ..paper.printed import PAPER_GAINS, PAPER_OPERATING_POINT
 
-__all__ = ["PASSIVE_STYLE", "PAPER_STYLE", "PAPER_CHOICE_STYLE", "acc_label", "percent_g", "plain_log_axis",
+__all__ = ["PASSIVE_STYLE", "PAPER_STYLE", "PAPER_CHOICE_STYLE", "acc_label", "plain_log_axis",
            "mark_paper_gains", "mark_paper_choice", "mark_passive", "mark_paper_design", "paper_design_label",
            "shade_unstable"]
 
@@ -33,11 +32,6 @@ def acc_label(what: str = "r.m.s. body acceleration", weighting: str | None = No
     unit (``weighting`` e.g. ``"Wb"``)."""
     prefix = "" if weighting is None else f"${weighting[0]}_{{{weighting[1:]}}}$-weighted "
     return f"{prefix}{what} ${symbol}$ [%g]"
-
-
-def percent_g(acc: object) -> np.ndarray:
-    """An acceleration [m/s²] in % of standard gravity, for a %g axis."""
-    return 100.0 * np.asarray(acc, dtype=float) / G_STANDARD
 
 
 def plain_log_axis(axis: Axis, ticks: object) -> None:

@@ -8,7 +8,7 @@ import numpy as np
 from matplotlib.axes import Axes
 
 from ..core.systems import LinearModel
-from ..core.units import G_STANDARD
+from ..core.units import in_pct_g
 from .plots import mark_mode_lines, ratio_label
 
 __all__ = ["plot_transmissibility", "plot_acceleration_spectrum"]
@@ -46,9 +46,9 @@ def plot_acceleration_spectrum(system: LinearModel, f_hz: np.ndarray, psd: np.nd
     ax_s.loglog(f, psd, color="C0")
     ax_s.set_ylabel("PSD of body acceleration\n" r"$S_{\ddot z_v}$ [(m/s²)²/Hz]")
     ax_s.set_title(title)
-    ax_c.semilogx(f, 100 * np.asarray(cumulative) / G_STANDARD, color="C0")
-    ax_c.axhline(100 * total / G_STANDARD, color="0.5", ls="--", lw=1.0,
-                 label=f"total r.m.s. {100 * total / G_STANDARD:.3f} %g")
+    ax_c.semilogx(f, in_pct_g(np.asarray(cumulative)), color="C0")
+    ax_c.axhline(in_pct_g(total), color="0.5", ls="--", lw=1.0,
+                 label=f"total r.m.s. {in_pct_g(total):.3f} %g")
     ax_c.set_ylabel("r.m.s. of body acceleration\n" r"$\ddot z_v$ below $f$ [%g]")
     ax_c.set_xlabel("frequency $f$ [Hz]")
     ax_c.legend(loc="center right")                  # below the plateau, right of the body mode's rise

@@ -11,7 +11,8 @@ from matplotlib.figure import Figure
 
 from ..core.design import SweepResult
 from ..core.systems import Response
-from .figure_marks import acc_label, mark_paper_gains, mark_passive, percent_g, plain_log_axis
+from ..core.units import in_pct_g
+from .figure_marks import acc_label, mark_paper_gains, mark_passive, plain_log_axis
 
 __all__ = ["plot_time_histories", "plot_gain_sweep"]
 
@@ -28,7 +29,7 @@ def plot_time_histories(t: np.ndarray, runs: Mapping[str, Response], window: tup
     fig, (ax_a, ax_z) = plt.subplots(2, 1, sharex=True, figsize=(8.0, 5.8))
     for (label, run), colour in zip(runs.items(), _GREYS):
         width = 0.8 if colour == _GREYS[0] else 0.9
-        ax_a.plot(t[keep], percent_g(run["zdd_v"][keep]), lw=width, color=colour, label=label)
+        ax_a.plot(t[keep], in_pct_g(run["zdd_v"][keep]), lw=width, color=colour, label=label)
         ax_z.plot(t[keep], 1e3 * run["z_vt"][keep], lw=1.2, color=colour)
     ax_a.set_ylabel(acc_label("body acceleration"))
     ax_a.set_title(f"random track, seed {seed}: body acceleration (paper, Figure 12)", fontsize=10)

@@ -10,7 +10,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.axes import Axes
 
-from ..core.units import G_STANDARD
+from ..core.units import from_pct_g, in_pct_g
 from .plots import axis_label
 
 __all__ = ["plot_step_input", "plot_body_acceleration", "plot_input_and_response", "plot_gradient_transition",
@@ -45,7 +45,7 @@ def plot_body_acceleration(t: np.ndarray, acc: np.ndarray, title: str) -> Axes:
     ax.set_xlabel("time $t$ [s]")
     ax.set_ylabel(axis_label("zdd_v"))
     ax.set_title(title)
-    pct_g = ax.secondary_yaxis("right", functions=(lambda a: 100 * a / G_STANDARD, lambda p: p * G_STANDARD / 100))
+    pct_g = ax.secondary_yaxis("right", functions=(in_pct_g, from_pct_g))
     pct_g.set_ylabel(axis_label("zdd_v", "%g"))
     return ax
 

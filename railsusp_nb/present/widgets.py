@@ -35,9 +35,10 @@ from ..core import _checks
 from ..core.control import Skyhook, close_loop
 from ..core.design import RideQuality, SweepResult, ride_quality
 from ..core.systems import LinearModel, Mode, NotStableError, frequency_response, max_time_step, modes, simulate
+from ..core.units import in_pct_g
 from ..core.vehicle import MK3, RandomTrack, VehicleParams, gradient_velocity, quarter_car, time_grid
 from ..paper.printed import PAPER_OPERATING_POINT
-from .figure_marks import acc_label, mark_passive, percent_g
+from .figure_marks import acc_label, mark_passive
 from .figures_tradeoff import plot_tradeoff_curves
 from .panels import PLACEHOLDER, STYLE, Panel, control_layout, instability, readout_table, sig3
 
@@ -193,8 +194,8 @@ class SkyhookPanel(Panel):
         ax_psd.set_xlabel("frequency $f$ [Hz]")
         ax_psd.set_ylabel("body-acceleration PSD\n$S_{\\ddot z_v}$ [(m/s²)²/Hz]")
         ax_psd.set_title("spectrum of the body acceleration on the random track", fontsize=9)
-        ax_time.plot(self.t, percent_g(passive_random), color="0.55", lw=0.7)
-        (self.line_time,) = ax_time.plot(self.t, percent_g(passive_random), color="C0", lw=0.7)
+        ax_time.plot(self.t, in_pct_g(passive_random), color="0.55", lw=0.7)
+        (self.line_time,) = ax_time.plot(self.t, in_pct_g(passive_random), color="C0", lw=0.7)
         ax_time.set_xlabel("time $t$ [s]")
         ax_time.set_ylabel(acc_label("body acceleration"))
         ax_time.set_title(f"random track, seed {seed}: body acceleration", fontsize=9)
@@ -250,7 +251,7 @@ class SkyhookPanel(Panel):
             self.line_psd_ideal.set_ydata(np.abs(frequency_response(ideal_system, "zdd_v", "zd_t", self.f)) ** 2
                                           * self.track.velocity_psd)
         self.line_psd.set_ydata(psd)
-        self.line_time.set_ydata(percent_g(random))
+        self.line_time.set_ydata(in_pct_g(random))
         self.line_grad.set_ydata(1e3 * grad)
         self.active, self.ideal_actuator, self.last_stable = active, ideal, controller
         self.error = None

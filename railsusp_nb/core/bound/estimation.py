@@ -49,7 +49,7 @@ import numpy as np
 from scipy import linalg, optimize
 
 from .. import _checks
-from ..control import Controller, close_loop, evaluate
+from ..control import Controller, close_loop, evaluate, unstable_loop
 from ..design import RIDE_OUTPUTS, RideQuality
 from ..random import track_relative
 from ..systems import LinearModel, NotStableError, Response, interconnect, rename, simulate, uniform_step, zoh_filter
@@ -256,7 +256,10 @@ def with_sensor_noise(system: LinearModel, controller: Controller, noisy: tuple[
                           inputs=noisy + tuple(f"n_{name}" for name in noisy), disturbances=(),
                           outputs=tuple(measured.values()), roles=(), owners=(), lift=np.zeros(0))
     closed = interconnect(system, sensors, rename(block, inputs=measured))
-    track_relative(closed)   # raises NotStableError, naming the eigenvalue, if the loop is not stable
+    try:
+        track_relative(closed)
+    except NotStableError as exc:
+        raise unstable_loop(controller, exc) from None
     return closed
 
 
@@ -310,15 +313,11 @@ def noisy_ride_quality(params: VehicleParams, controller: Controller, track: Ran
     except ValueError as error:
         raise ValueError(f"controller = {controller!r:.100} has no realisation of its own ({error}); valid: "
                          f"{_QUARTER_CAR_CONTROLLER}") from None
-    try:
-        if not noisy:
-            rms = noisy_rms(close_loop(plant, controller), track, {})
-        else:
-            system = with_sensor_noise(plant, controller, noisy)
-            rms = noisy_rms(system, track, {f"n_{name}": noise.densities[name] for name in noisy})
-    except NotStableError as error:
-        raise NotStableError(f"controller = {controller!r:.100} does not stabilise the quarter car with these params "
-                             f"({error}); valid: a stabilising controller") from None
+    if not noisy:
+        rms = noisy_rms(close_loop(plant, controller), track, {})
+    else:
+        system = with_sensor_noise(plant, controller, noisy)
+        rms = noisy_rms(system, track, {f"n_{name}": noise.densities[name] for name in noisy})
     return RideQuality(acc=rms["zdd_v"], defl=rms["defl"], force=rms["f_act"])
 
 

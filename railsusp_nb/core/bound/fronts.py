@@ -172,8 +172,7 @@ def headline(params: VehicleParams, track: RandomTrack, weighting: str | None = 
         except NotStableError as error:
             if controller is None:
                 raise
-            raise NotStableError(f"skyhook = {skyhook!r} does not stabilise the quarter car with these params "
-                                 f"({error}); valid: a stabilising reference skyhook") from None
+            raise NotStableError(f"skyhook = {skyhook!r:.200} is no stabilising reference: {error}") from None
         plain = h2_bound(params, track, ref.defl)
         b = plain if weighting is None else h2_bound(params, track, ref.defl, plain.force, weighting)
         equal = None if controller is None else h2_bound(params, track, ref.defl, ref.force, weighting)

@@ -57,7 +57,7 @@ from ..design import gradient_peak
 from ..random import track_relative
 from ..systems import LIFT_TOLERANCE, LinearModel, NotStableError, covariance, lifts_rigidly, series, stable_schur
 from ..threads import single_threaded
-from ..units import RmsDisplay
+from ..units import RmsDisplay, display_property
 from ..vehicle import GradientTransition, RandomTrack, VehicleParams, checked_transition, quarter_car
 
 __all__ = ["STATE_SIGNALS", "StateFeedback", "Bound", "h2_bound", "least_deflection", "gradient_bound",
@@ -221,10 +221,7 @@ class Bound(RmsDisplay):
     controller: StateFeedback
     poles: np.ndarray
 
-    @property
-    def acc_unweighted_pct_g(self) -> float:
-        """``acc_unweighted`` in % of standard gravity."""
-        return 100.0 * self.acc_unweighted / 9.80665
+    acc_unweighted_pct_g = display_property("acc_unweighted", "%g")
 
 
 def bound_arguments(params: object, track: object, weighting: object) -> str | None:
@@ -641,9 +638,8 @@ def _closed(params: VehicleParams, controller: Controller) -> LinearModel:
     __tracebackhide__ = True
     try:
         return close_loop(quarter_car(params), controller)
-    except NotStableError as error:
-        raise NotStableError(f"controller = {controller!r:.80} does not stabilise the quarter car with these params: "
-                             f"{error}; valid: a stabilising controller") from None
+    except NotStableError:
+        raise
     except ValueError as error:
         raise ValueError(f"controller = {controller!r:.80} cannot be closed around the quarter car ({error}); valid: "
                          "a controller for the quarter car, e.g. railsusp_nb.Skyhook(30e3)") from None

@@ -25,11 +25,11 @@ import numpy as np
 from scipy import optimize
 
 from .. import _checks
-from ..control import Controller
+from ..control import Controller, unstable_loop
 from ..design import ride_quality
-from ..systems import LinearModel, NotStableError, interconnect, lifts_rigidly, rename, stable
+from ..systems import LinearModel, NotStableError, interconnect, lifts_rigidly, refuse_unstable, rename, stable
 from ..threads import single_threaded
-from ..units import RmsDisplay
+from ..units import RmsDisplay, display_property
 from ..vehicle import RANGES, RandomTrack, VehicleParams, quarter_car
 from .estimation import RECOVERY_MAX, SensorNoise, lqg_at_deflection, noisy_ride_quality
 
@@ -138,11 +138,12 @@ def margins(system: LinearModel, controller: Controller) -> Margins:
     A, B, C, D = loop_at_actuator(system, controller)
     if not _stable(A, B, C, D, 1.0):
         loop = 1.0 - float(D[0, 0])
-        poles = np.linalg.eigvals(A + B @ C / loop) if abs(loop) >= 1e-12 else np.array([math.inf])
-        worst = complex(poles[np.argmax(poles.real)])
-        raise NotStableError(f"controller = {controller!r:.100} does not stabilise system: the nominal closed loop has "
-                             f"the eigenvalue {worst:.6g} (real part not below the package's stability margin), so "
-                             "it has no margins; valid: a stabilising controller")
+        closed = A + B @ C / loop if abs(loop) >= 1e-12 else np.full_like(A, math.inf)
+        poles = np.linalg.eigvals(closed) if abs(loop) >= 1e-12 else np.array([math.inf])
+        try:            # the test of _stable, worded as every other path words it
+            refuse_unstable(poles.real, poles.imag, np.abs(closed).max())
+        except NotStableError as exc:
+            raise unstable_loop(controller, exc) from None
     grid = np.geomspace(*_K_RANGE, 801)
     ok = np.array([_stable(A, B, C, D, k) for k in grid])
     i1 = int(np.searchsorted(grid, 1.0))
@@ -240,10 +241,7 @@ class RecoveryRow(RmsDisplay):
     unstable: int
     worst_acc: float
 
-    @property
-    def worst_acc_pct_g(self) -> float:
-        """``worst_acc`` in % of standard gravity."""
-        return 100.0 * self.worst_acc / 9.80665
+    worst_acc_pct_g = display_property("worst_acc", "%g")
 
 
 @single_threaded

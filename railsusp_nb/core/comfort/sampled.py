@@ -36,7 +36,7 @@ import numpy as np
 from .. import _checks
 from ..systems import HOLDS, HeldFilter, Response, held_filter
 from ..threads import single_threaded
-from ..units import G_STANDARD
+from ..units import display_property
 from .rates import sample_rate
 from .weightings import acceleration_output, weighting_block, weighting_name
 
@@ -144,10 +144,7 @@ class ComfortSeries:
         object.__setattr__(self, "t", t)
         object.__setattr__(self, "rms", rms)
 
-    @property
-    def rms_pct_g(self) -> np.ndarray:
-        """``rms`` in % of standard gravity (9.80665 m/s²)."""
-        return 100.0 * self.rms / G_STANDARD
+    rms_pct_g = display_property("rms", "%g")
 
 
 @single_threaded

@@ -9,10 +9,10 @@ from __future__ import annotations
 from .lq import Evaluation, InactiveConstraint, LQProblem, Signal, evaluate, lqr_gain, solve_multipliers
 from .modal import ModalSkyhook
 from .skyhook import (Controller, Skyhook, actuator_stations, close_loop, first_order_lag, mirrored_stations,
-                      skyhook_law, station_law)
+                      skyhook_law, station_law, unstable_loop)
 
 __all__ = [
-    "Controller", "Skyhook", "close_loop", "first_order_lag", "actuator_stations", "station_law", "mirrored_stations",
-    "skyhook_law", "ModalSkyhook", "Signal", "LQProblem", "Evaluation", "InactiveConstraint", "lqr_gain", "evaluate",
-    "solve_multipliers",
+    "Controller", "Skyhook", "close_loop", "unstable_loop", "first_order_lag", "actuator_stations", "station_law",
+    "mirrored_stations", "skyhook_law", "ModalSkyhook", "Signal", "LQProblem", "Evaluation", "InactiveConstraint",
+    "lqr_gain", "evaluate", "solve_multipliers",
 ]

@@ -34,7 +34,7 @@ from ..random import delayed_relative, track_relative
 from ..systems import LinearModel, NotStableError, feedback, interconnect, rename, series
 from ..threads import single_threaded
 
-__all__ = ["Controller", "Skyhook", "close_loop", "first_order_lag", "actuator_stations", "station_law",
+__all__ = ["Controller", "Skyhook", "close_loop", "unstable_loop", "first_order_lag", "actuator_stations", "station_law",
            "mirrored_stations", "skyhook_law"]
 
 
@@ -257,5 +257,12 @@ def close_loop(system: LinearModel, controller: Controller) -> LinearModel:
     try:
         (delayed_relative if len(closed.tracks) > 1 else track_relative)(closed)
     except NotStableError as exc:
-        raise NotStableError(f"controller = {controller!r:.200} makes the loop unstable: {exc}") from None
+        raise unstable_loop(controller, exc) from None
     return closed
+
+
+def unstable_loop(controller: object, reason: object) -> NotStableError:
+    """The one refusal of a loop that ``controller`` does not stabilise, whichever computation finds it: the
+    controller, then ``reason`` (the eigenvalue that does not decay, as the Lyapunov kernel words it)."""
+    return NotStableError(f"controller = {controller!r:.200} makes the loop unstable: {reason}; valid: a stabilising "
+                          "controller, e.g. a lower gain")

@@ -20,7 +20,7 @@ from ..control import Controller, close_loop
 from ..random import stationary_rms
 from ..systems import LinearModel, Response, delay_step, max_time_step, simulate, wheelset_delays
 from ..threads import single_threaded
-from ..units import G_STANDARD
+from ..units import display_property
 from ..vehicle import CoachParams, GradientTransition, RandomTrack, checked_transition, coach
 
 __all__ = ["CoachRideQuality", "coach_ride_quality", "gradient_entry", "POSITIONS"]
@@ -28,15 +28,6 @@ __all__ = ["CoachRideQuality", "coach_ride_quality", "gradient_entry", "POSITION
 #: Where a coach's ride is reported: the body acceleration output at each point of the floor.
 POSITIONS = {"centre": "zdd_c", "front": "zdd_front", "rear": "zdd_rear"}
 _ENDS = ("front", "rear")
-
-
-_UNITS = {"%g": lambda x: 100.0 * x / G_STANDARD, "mm": lambda x: 1e3 * x, "kN": lambda x: 1e-3 * x}
-
-
-def _display(name: str, unit: str) -> property:
-    """A read-only property: the SI field ``name`` in the display ``unit`` (as :class:`railsusp_nb.RideQuality`)."""
-    convert = _UNITS[unit]
-    return property(lambda self: convert(getattr(self, name)), doc=f"``{name}`` in {unit}.")
 
 
 @dataclass(frozen=True)
@@ -56,13 +47,13 @@ class CoachRideQuality:
     force_rear: float
     weighting: str | None = None
 
-    acc_centre_pct_g = _display("acc_centre", "%g")
-    acc_front_pct_g = _display("acc_front", "%g")
-    acc_rear_pct_g = _display("acc_rear", "%g")
-    defl_front_mm = _display("defl_front", "mm")
-    defl_rear_mm = _display("defl_rear", "mm")
-    force_front_kN = _display("force_front", "kN")
-    force_rear_kN = _display("force_rear", "kN")
+    acc_centre_pct_g = display_property("acc_centre", "%g")
+    acc_front_pct_g = display_property("acc_front", "%g")
+    acc_rear_pct_g = display_property("acc_rear", "%g")
+    defl_front_mm = display_property("defl_front", "mm")
+    defl_rear_mm = display_property("defl_rear", "mm")
+    force_front_kN = display_property("force_front", "kN")
+    force_rear_kN = display_property("force_rear", "kN")
 
     @property
     def worst(self) -> str:

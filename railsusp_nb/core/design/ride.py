@@ -21,9 +21,10 @@ import numpy as np
 
 from .. import _checks
 from ..comfort import weighted_system, weighting_name as _weighting_name
-from ..control import Controller, Skyhook, close_loop
+from ..control import Controller, Skyhook, close_loop, unstable_loop
 from ..random import stationary_rms, track_relative
-from ..systems import LinearModel, NotStableError, lyapunov_variances, max_time_step, schur, simulate, stable
+from ..systems import (LinearModel, NotStableError, lyapunov_variances, max_time_step, refuse_unstable, schur,
+                       simulate)
 from ..threads import single_threaded
 from ..units import RmsDisplay
 from ..vehicle import CoachParams, GradientTransition, RandomTrack, VehicleParams, checked_transition, quarter_car
@@ -87,11 +88,10 @@ def _skyhook_rms(params: VehicleParams, controller: Skyhook, track: RandomTrack)
     c = controller.c_sky
     A = design.A0 + c * design.dA
     T, Z, real, imag, balance = schur(A, balance=True)
-    if not stable(real, np.abs(A).max()):
-        k = int(np.argmax(real))
-        raise NotStableError(f"{controller} gives a closed loop that is not asymptotically stable: eigenvalue "
-                             f"{complex(real[k], imag[k]):.6g} has a real part >= 0, so no stationary response "
-                             "exists")
+    try:
+        refuse_unstable(real, imag, np.abs(A).max())
+    except NotStableError as exc:
+        raise unstable_loop(controller, exc) from None
     return lyapunov_variances(T, Z, (design.g0 + c * design.dg) / balance, (design.C0 + c * design.dC) * balance,
                               track.intensity)
 

@@ -157,7 +157,7 @@ def delayed_relative(system: LinearModel) -> DelayedForm:
     form = _DELAYED.get(system)
     if form is None:
         form = delayed_form(system)
-        refuse_unstable(form.real, form.imag, np.abs(system.A).max(), "the system (track-relative)")
+        refuse_unstable(form.real, form.imag, np.abs(system.A).max())
         _DELAYED[system] = form
     return form
 

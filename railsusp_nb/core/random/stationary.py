@@ -99,7 +99,7 @@ def _track_relative(system: LinearModel, e: np.ndarray) -> TrackRelative:
     keep_states = np.arange(len(system.states)) != t
     A = np.ascontiguousarray(system.A[keep_states][:, keep_states])
     T, Z, real, imag, balance = schur(A, balance=True)
-    refuse_unstable(real, imag, np.abs(system.A).max(), "the system (track-relative)")
+    refuse_unstable(real, imag, np.abs(system.A).max())
 
     sees_walk = np.abs(system.C @ e) > LIFT_TOLERANCE * np.maximum(np.abs(system.C).max(axis=1), 1.0)
     feedthrough = system.H[:, 0] != 0.0

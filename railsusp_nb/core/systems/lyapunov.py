@@ -80,7 +80,8 @@ def schur(A: np.ndarray, balance: bool = False, what: str = "the system matrix")
     return Schur(T, Z, real, imag, scale)
 
 
-def refuse_unstable(real: np.ndarray, imag: np.ndarray, scale: float, what: str = "the system") -> None:
+def refuse_unstable(real: np.ndarray, imag: np.ndarray, scale: float, what: str = "the system (track-relative)"
+                    ) -> None:
     """:class:`NotStableError` naming the worst eigenvalue unless every one decays (the package's one rule)."""
     __tracebackhide__ = True
     if not stable(real, scale):
