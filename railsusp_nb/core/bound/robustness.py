@@ -90,8 +90,17 @@ def loop_at_actuator(system: LinearModel, controller: Controller) -> tuple[np.nd
     return (broken.A[keep][:, keep], broken.B[keep][:, [u]], broken.C[[y]][:, keep], broken.D[[y]][:, [u]])
 
 
+class _GainUpDisplay:
+    """``gain_up`` in dB, of one loop or a column of them."""
+
+    @property
+    def gain_up_db(self):
+        """``gain_up`` in dB (inf where it is inf)."""
+        return 20.0 * np.log10(self.gain_up)
+
+
 @dataclass(frozen=True)
-class Margins:
+class Margins(_GainUpDisplay):
     """Gain margins ``gain_down`` < 1 < ``gain_up`` (factors on the actuator gain; 0 or inf: stable over the whole
     scan 1e−4 … 1e4), the phase margin ``phase_deg`` [°, 0 … 180] at the crossover ``crossover_hz`` [Hz] and
     ``delay_s`` [s], the least actuator delay that destabilises (both ``inf`` if |L| never crosses 1)."""
@@ -101,11 +110,6 @@ class Margins:
     phase_deg: float
     crossover_hz: float
     delay_s: float
-
-    @property
-    def gain_up_db(self) -> float:
-        """``gain_up`` in dB."""
-        return 20.0 * math.log10(self.gain_up) if math.isfinite(self.gain_up) else math.inf
 
 
 def _stable(A: np.ndarray, B: np.ndarray, C: np.ndarray, D: np.ndarray, k: float) -> bool:
