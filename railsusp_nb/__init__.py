@@ -29,11 +29,11 @@ below it (import-linter contracts in pyproject.toml, checked by a test):
   (``from railsusp_nb.present import plots, widgets``).
 """
 
-from .core.bound import (LQG, Bound, BoundFront, Headline, Margins, NoiseSweep, ParameterCase, RecoveryRow, SensorNoise,
-                         SkyhookFront, StateFeedback, bound_front, gradient_bound, gradient_settled, h2_bound, headline,
-                         least_deflection, lqg_at_deflection, margins, noise_sweep, noisy_ride_quality, noisy_rms,
-                         parameter_errors, recovery_sweep, simulate_with_noise, skyhook_front, skyhook_fronts,
-                         with_sensor_noise)
+from .core.bound import (LQG, Bound, BoundFront, Headline, Margins, NoiseSweep, ParameterErrors, RecoverySweep,
+                         SensorNoise, SkyhookFront, StateFeedback, bound_front, gradient_bound, gradient_settled,
+                         h2_bound, headline, least_deflection, lqg_at_deflection, margins, noise_sweep,
+                         noisy_ride_quality, noisy_rms, parameter_errors, recovery_sweep, simulate_with_noise,
+                         skyhook_front, skyhook_fronts, with_sensor_noise)
 from .core.comfort import (EXAMPLE_RIDE, WEIGHTINGS, ComfortReport, ComfortSeries, GainErrorTable, MeanComfort,
                            Recording, Weighting, comfort_report, comfort_series, evaluated_band, gain_error_table,
                            mean_comfort, read_recording, recording_from_response, sperling_gain, sperling_index,
@@ -79,11 +79,11 @@ __all__ = [
     "Mode",
     "NoiseSweep",
     "NotStableError",
-    "ParameterCase",
+    "ParameterErrors",
     "ROLES",
     "RandomTrack",
     "Recording",
-    "RecoveryRow",
+    "RecoverySweep",
     "Response",
     "RideQuality",
     "SensorNoise",

@@ -92,8 +92,8 @@ def test_an_infeasible_deflection_with_a_force_budget_names_the_least_deflection
 def test_lqg_recovery_and_fronts_take_loose_budgets_too():
     lqg = rs.lqg_at_deflection(rs.MK3, TRACK, 0.1)
     assert rs.noisy_ride_quality(rs.MK3, lqg, TRACK).defl == pytest.approx(0.1, rel=1e-8)
-    row = rs.recovery_sweep(rs.MK3, TRACK, 0.1, [0.0])[0]
-    assert row.defl == pytest.approx(0.1, rel=1e-8) and row.acc < PASSIVE.acc
+    sweep = rs.recovery_sweep(rs.MK3, TRACK, 0.1, [0.0])
+    assert sweep.defl[0] == pytest.approx(0.1, rel=1e-8) and sweep.acc[0] < PASSIVE.acc
     front = rs.bound_front(rs.MK3, TRACK, [5e-3, 0.1])
     np.testing.assert_allclose(front.defl, [5e-3, 0.1], rtol=1e-6)
     assert front.active == (("defl",), ("defl",)) and np.all(front.acc < PASSIVE.acc)
@@ -339,8 +339,8 @@ def test_parameter_errors_of_a_coach_controller_name_the_controller():
 
 
 def test_parameter_errors_at_the_range_s_edge_are_computed():
-    cases = rs.parameter_errors(rs.MK3, SKY, TRACK, (26.3,))
-    assert len(cases) == 1 and cases[0].m_b_factor == 26.3
+    errors = rs.parameter_errors(rs.MK3, SKY, TRACK, (26.3,))
+    assert errors.m_b_factor.tolist() == [26.3] and errors.k_sz_factor.tolist() == [26.3]
 
 
 # -------------------------------------------------------------------------------------------------- 8. fronts

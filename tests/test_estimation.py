@@ -178,19 +178,21 @@ def test_gain_margin_edge_is_the_stability_boundary():
 def test_nominal_lqg_has_no_margin_and_recovery_buys_it(nominal):
     m = rs.margins(PLANT, nominal)
     assert 1.0 < m.gain_up < 1.001
-    cases = rs.parameter_errors(rs.MK3, nominal, TRACK, noise=rs.SensorNoise())
-    assert [c.stable for c in cases if c.k_sz_factor == 0.8] == [False] * 3
-    rows = rs.recovery_sweep(rs.MK3, TRACK, SKY.defl, [1e5])
-    assert rows[0].margins.gain_up > 1.1 and rows[0].unstable == 0
-    assert rows[0].defl == pytest.approx(SKY.defl, rel=1e-8) and rows[0].acc > rs.noisy_ride_quality(
+    errors = rs.parameter_errors(rs.MK3, nominal, TRACK, noise=rs.SensorNoise())
+    soft = errors.k_sz_factor == 0.8
+    assert not errors.stable[soft].any() and errors.stable[~soft].all()
+    assert np.isnan(errors.acc[soft]).all() and np.isfinite(errors.acc[~soft]).all()
+    sweep = rs.recovery_sweep(rs.MK3, TRACK, SKY.defl, [1e5])
+    assert sweep.gain_up[0] > 1.1 and sweep.unstable[0] == 0
+    assert sweep.defl[0] == pytest.approx(SKY.defl, rel=1e-8) and sweep.acc[0] > rs.noisy_ride_quality(
         rs.MK3, nominal, TRACK).acc
 
 
 def test_parameter_errors_table():
-    cases = rs.parameter_errors(rs.MK3, rs.Skyhook(30e3), TRACK)
-    assert len(cases) == 9 and all(c.stable for c in cases)
-    nominal = next(c for c in cases if c.m_b_factor == 1.0 and c.k_sz_factor == 1.0)
-    assert nominal.acc == pytest.approx(SKY.acc, rel=1e-12)
+    errors = rs.parameter_errors(rs.MK3, rs.Skyhook(30e3), TRACK)
+    assert errors.acc.shape == (9,) and errors.stable.all()
+    nominal = (errors.m_b_factor == 1.0) & (errors.k_sz_factor == 1.0)
+    assert errors.acc[nominal] == pytest.approx([SKY.acc], rel=1e-12)
 
 
 @pytest.mark.parametrize("call, error, text", [

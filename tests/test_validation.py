@@ -498,6 +498,12 @@ CASES = {
     "parameter_errors": [(lambda: rs.parameter_errors(rs.MK3, rs.Skyhook(3e4), TRACK, [1.0, -0.2]), ValueError,
                           "factors")],
     "recovery_sweep": [(lambda: rs.recovery_sweep(rs.MK3, TRACK, 0.01, [-1.0]), ValueError, "recoveries")],
+    "ParameterErrors": [(lambda: rs.ParameterErrors([1.0], [1.0], [True], [0.2, 0.3], [0.01], [500.0]), ValueError,
+                         "acc has shape"),
+                        (lambda: rs.ParameterErrors([1.0], [1.0], ["yes"], [0.2], [0.01], [500.0]), TypeError,
+                         "stable")],
+    "RecoverySweep": [(lambda: rs.RecoverySweep(*[[0.0]] * 10, [0], [0.2, 0.3]), ValueError, "worst_acc has shape"),
+                      (lambda: rs.RecoverySweep(*[[0.0]] * 10, [0.5], [0.2]), TypeError, "unstable")],
     "Claim": [(lambda: paper.Claim("item", "paper", "ours", "Guessed", "note"), ValueError, "label")],
     "MisSignedSkyhook": [(lambda: paper.MisSignedSkyhook(-1.0), ValueError, "c_sky"),
                          (lambda: paper.MisSignedSkyhook(1e4, fc="0.1"), TypeError, "fc")],
@@ -571,8 +577,7 @@ NOT_ENTRY_POINTS = {
     "CoachRideQuality", "ComfortReport", "ComfortSeries", "Controller", "GainErrorTable", "MeanComfort", "Mode",
     "NotStableError", "RideQuality", "SimulatedRms", "Weighting",
     "Drift", "GainOptimum", "GradientResult", "OpenLoopRide", "OperatingPoint", "PaperRow", "StepResult",
-    "TrendCheck", "Bound", "BoundFront", "Headline", "Margins", "NoiseSweep", "ParameterCase", "RecoveryRow",
-    "SkyhookFront", "WorstEnd",
+    "TrendCheck", "Bound", "BoundFront", "Headline", "Margins", "NoiseSweep", "SkyhookFront", "WorstEnd",
 }
 
 

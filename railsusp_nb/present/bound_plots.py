@@ -9,7 +9,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.figure import Figure
 
-from ..core.bound import BoundFront, NoiseSweep, RecoveryRow, SensorNoise, SkyhookFront
+from ..core.bound import BoundFront, NoiseSweep, RecoverySweep, SensorNoise, SkyhookFront
 from ..core.control import Controller, close_loop
 from ..core.design import RideQuality
 from ..core.systems import max_time_step, simulate
@@ -110,24 +110,24 @@ def plot_noise_sweep(nominal: SensorNoise, sweep: NoiseSweep, skyhook_noisy: Seq
     return fig
 
 
-def plot_recovery(rows: Sequence[RecoveryRow], skyhook_acc: float) -> Figure:
+def plot_recovery(sweep: RecoverySweep, skyhook_acc: float) -> Figure:
     """Loop-transfer recovery: the LQG's nominal and worst ±20 % r.m.s. acceleration (left) and its gain margin
     and unstable cases (right) against the fictitious actuator-noise intensity (0 drawn at the left edge)."""
     fig, (left, right) = plt.subplots(1, 2, figsize=(10.0, 4.0))
-    positive = [r.recovery for r in rows if r.recovery > 0]
-    x = [r.recovery if r.recovery > 0 else min(positive) / 10.0 for r in rows]
-    left.semilogx(x, [r.acc_pct_g for r in rows], "o-", zorder=3, label="nominal plant")
-    left.semilogx(x, [r.worst_acc_pct_g for r in rows], "s--", zorder=3, label="worst stable case, ±20 % $m_b$, $k_{sz}$")
+    positive = sweep.recovery > 0
+    x = np.where(positive, sweep.recovery, sweep.recovery[positive].min() / 10.0)
+    left.semilogx(x, sweep.acc_pct_g, "o-", zorder=3, label="nominal plant")
+    left.semilogx(x, sweep.worst_acc_pct_g, "s--", zorder=3, label="worst stable case, ±20 % $m_b$, $k_{sz}$")
     left.axhline(_pct_g(skyhook_acc), color="0.5", label="skyhook 30 kN·s/m")
     left.set_xlabel(r"fictitious actuator-noise intensity [N²·s] (leftmost: none)")
     left.set_ylabel(acc_label())
     left.set_title("What recovery costs")
     left.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=2)
-    right.semilogx(x, [r.margins.gain_up_db for r in rows], "o-", zorder=3, label="upward gain margin")
+    right.semilogx(x, sweep.gain_up_db, "o-", zorder=3, label="upward gain margin")
     right.set_xlabel(r"fictitious actuator-noise intensity [N²·s] (leftmost: none)")
     right.set_ylabel("upward gain margin [dB]")
     cases = right.twinx()
-    cases.plot(x, [r.unstable for r in rows], "^--", color="C1", zorder=3, label="unstable cases (±20 %)")
+    cases.plot(x, sweep.unstable, "^--", color="C1", zorder=3, label="unstable cases (±20 %)")
     cases.set_ylabel("unstable cases of 9 (±20 % $m_b$, $k_{sz}$) [-]")
     cases.set_ylim(-0.3, 9.3)
     cases.grid(False)

@@ -18,6 +18,7 @@ the actuator).
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 
@@ -26,14 +27,14 @@ from scipy import optimize
 
 from .. import _checks
 from ..control import Controller
-from ..design import ride_quality
+from ..design import ride_quality, stable_points
 from ..systems import LinearModel, NotStableError, interconnect, lifts_rigidly, rename, stable
 from ..threads import single_threaded
-from ..units import RmsDisplay
+from ..units import G_STANDARD, RmsDisplay
 from ..vehicle import RANGES, RandomTrack, VehicleParams, quarter_car
 from .estimation import RECOVERY_MAX, SensorNoise, lqg_at_deflection, noisy_ride_quality
 
-__all__ = ["Margins", "loop_at_actuator", "margins", "ParameterCase", "parameter_errors", "RecoveryRow",
+__all__ = ["Margins", "loop_at_actuator", "margins", "ParameterErrors", "parameter_errors", "RecoverySweep",
            "recovery_sweep"]
 
 _K_RANGE = (1e-4, 1e4)
@@ -172,18 +173,49 @@ def margins(system: LinearModel, controller: Controller) -> Margins:
     return Margins(gain_down=gain_down, gain_up=gain_up, phase_deg=phase, crossover_hz=crossover, delay_s=delay)
 
 
-@dataclass(frozen=True)
-class ParameterCase(RmsDisplay):
-    """The nominal controller on a plant with body mass ``m_b_factor`` × nominal and air-spring volume stiffness
-    ``k_sz_factor`` × nominal: ``stable`` and the random-track r.m.s. ``acc`` [m/s²], ``defl`` [m], ``force`` [N]
-    (NaN where unstable: read ``stable``)."""
+_KINDS = {bool: "b", int: "iu", float: "iuf"}
 
-    m_b_factor: float
-    k_sz_factor: float
-    stable: bool
-    acc: float
-    defl: float
-    force: float
+
+class _Columns:
+    """A sweep's result, one entry per case in every field: each field a read-only 1-D array of booleans if named in
+    ``_bools``, of integers if in ``_ints``, of floats otherwise; ``TypeError``/``ValueError`` naming the first field
+    of another kind or length."""
+
+    _bools: tuple[str, ...] = ()
+    _ints: tuple[str, ...] = ()
+
+    def __post_init__(self) -> None:
+        __tracebackhide__ = True
+        names = [field.name for field in dataclasses.fields(self)]
+        length = np.size(getattr(self, names[0]))
+        for name in names:
+            kind = bool if name in self._bools else int if name in self._ints else float
+            raw = np.asarray(getattr(self, name))
+            if raw.dtype.kind not in _KINDS[kind]:
+                raise TypeError(f"{name} = {raw!r:.80} is not an array of {kind.__name__}s; valid: a 1-D array of "
+                                f"{kind.__name__}s, one per case")
+            if raw.shape != (length,):
+                raise ValueError(f"{name} has shape {raw.shape}; valid: ({length},), one entry per case as "
+                                 f"{names[0]}")
+            values = raw.astype(kind)           # a copy: freezing it leaves the caller's array writeable
+            values.setflags(write=False)
+            object.__setattr__(self, name, values)
+
+
+@dataclass(frozen=True, eq=False)
+class ParameterErrors(_Columns, RmsDisplay):
+    """The nominal controller on plants with body mass ``m_b_factor`` × nominal and air-spring volume stiffness
+    ``k_sz_factor`` × nominal, one entry per case (m_b's factor varies slowest): ``stable`` and the random-track
+    r.m.s. ``acc`` [m/s²], ``defl`` [m], ``force`` [N] (NaN where unstable: read ``stable``)."""
+
+    m_b_factor: np.ndarray
+    k_sz_factor: np.ndarray
+    stable: np.ndarray
+    acc: np.ndarray
+    defl: np.ndarray
+    force: np.ndarray
+
+    _bools = ("stable",)
 
 
 def _factor_range(params: VehicleParams) -> tuple[float, float]:
@@ -194,7 +226,7 @@ def _factor_range(params: VehicleParams) -> tuple[float, float]:
 
 @single_threaded
 def parameter_errors(params: VehicleParams, controller: Controller, track: RandomTrack,
-                     factors: object = (0.8, 1.0, 1.2), noise: SensorNoise | None = None) -> list[ParameterCase]:
+                     factors: object = (0.8, 1.0, 1.2), noise: SensorNoise | None = None) -> ParameterErrors:
     """``controller`` (designed for ``params``) on the quarter car with m_b and k_sz each scaled by every one of
     ``factors`` (a 1-D array, or a scalar, of factors that keep both parameters within their ranges
     :data:`railsusp_nb.core.vehicle.params.RANGES`), the controller unchanged; with the sensor ``noise`` if given
@@ -214,51 +246,56 @@ def parameter_errors(params: VehicleParams, controller: Controller, track: Rando
                          f"that keep m_b = {params.m_b:g} kg and k_sz = {params.k_sz:g} N/m within their ranges "
                          f"(m_b {RANGES['m_b'][0]:g} to {RANGES['m_b'][1]:g} kg, k_sz {RANGES['k_sz'][0]:g} to "
                          f"{RANGES['k_sz'][1]:g} N/m: railsusp_nb.core.vehicle.params.RANGES)")
-    cases = []
-    for fm in f:
-        for fk in f:
-            plant = params.replace(m_b=params.m_b * fm, k_sz=params.k_sz * fk)
-            try:
-                rq = (ride_quality(plant, controller, track) if noise is None
-                      else noisy_ride_quality(plant, controller, track, noise))
-            except NotStableError:
-                cases.append(ParameterCase(float(fm), float(fk), False, math.nan, math.nan, math.nan))
-                continue
-            cases.append(ParameterCase(float(fm), float(fk), True, rq.acc, rq.defl, rq.force))
-    return cases
+    m_b, k_sz = (grid.ravel() for grid in np.meshgrid(f, f, indexing="ij"))
+
+    def figures(case: tuple[float, float]) -> tuple[float, float, float]:
+        plant = params.replace(m_b=params.m_b * case[0], k_sz=params.k_sz * case[1])
+        rq = (ride_quality(plant, controller, track) if noise is None
+              else noisy_ride_quality(plant, controller, track, noise))
+        return rq.acc, rq.defl, rq.force
+
+    stable, t = stable_points(list(zip(m_b, k_sz)), figures, 3)
+    return ParameterErrors(m_b_factor=m_b, k_sz_factor=k_sz, stable=stable, acc=t[:, 0], defl=t[:, 1], force=t[:, 2])
 
 
-@dataclass(frozen=True)
-class RecoveryRow(RmsDisplay):
-    """An LQG design at one deflection budget with fictitious actuator-noise intensity ``recovery`` [N²·s] in its
-    Kalman filter: multiplier ``q``, nominal r.m.s. ``acc`` [m/s²], ``defl`` [m], ``force`` [N] (sensor noise
-    included), its ``margins``, and over the ±20 % m_b/k_sz grid of :func:`parameter_errors` the number of
-    ``unstable`` cases and the largest r.m.s. acceleration ``worst_acc`` [m/s²] of the stable ones."""
+@dataclass(frozen=True, eq=False)
+class RecoverySweep(_Columns, RmsDisplay, _GainUpDisplay):
+    """LQG designs at one deflection budget, one entry per fictitious actuator-noise intensity ``recovery`` [N²·s] in
+    the Kalman filter: multiplier ``q``, nominal r.m.s. ``acc`` [m/s²], ``defl`` [m], ``force`` [N] (sensor noise
+    included), the :class:`Margins` as columns ``gain_down``, ``gain_up``, ``phase_deg``, ``crossover_hz``,
+    ``delay_s``, and over the ±20 % m_b/k_sz grid of :func:`parameter_errors` the number of ``unstable`` cases and
+    the largest r.m.s. acceleration ``worst_acc`` [m/s²] of the stable ones."""
 
-    recovery: float
-    q: float
-    acc: float
-    defl: float
-    force: float
-    margins: Margins
-    unstable: int
-    worst_acc: float
+    recovery: np.ndarray
+    q: np.ndarray
+    acc: np.ndarray
+    defl: np.ndarray
+    force: np.ndarray
+    gain_down: np.ndarray
+    gain_up: np.ndarray
+    phase_deg: np.ndarray
+    crossover_hz: np.ndarray
+    delay_s: np.ndarray
+    unstable: np.ndarray
+    worst_acc: np.ndarray
+
+    _ints = ("unstable",)
 
     @property
-    def worst_acc_pct_g(self) -> float:
+    def worst_acc_pct_g(self) -> np.ndarray:
         """``worst_acc`` in % of standard gravity."""
-        return 100.0 * self.worst_acc / 9.80665
+        return 100.0 * self.worst_acc / G_STANDARD
 
 
 @single_threaded
 def recovery_sweep(params: VehicleParams, track: RandomTrack, defl_rms: float, recoveries: object,
-                   noise: SensorNoise = SensorNoise()) -> list[RecoveryRow]:
+                   noise: SensorNoise = SensorNoise()) -> RecoverySweep:
     """Loop-transfer recovery at the plant input (Doyle & Stein 1979): the LQG at ``defl_rms`` [m]
     (:func:`railsusp_nb.lqg_at_deflection`: its valid range) for each fictitious actuator-noise intensity of
     ``recoveries`` (a 1-D array or a scalar, 0 … 1e12 N²·s as :class:`railsusp_nb.LQG`'s ``recovery``), its margins
     and its r.m.s. under ±20 % parameter errors — robustness bought with acceleration."""
     __tracebackhide__ = True
-    model = quarter_car(params)
+    system = quarter_car(params)
     _checks.instance("noise", noise, SensorNoise, "a SensorNoise, e.g. railsusp_nb.SensorNoise()")
     values = _checks.array("recoveries", recoveries, minimum=0.0, unit="N^2*s")
     if values.max() > RECOVERY_MAX:
@@ -268,8 +305,11 @@ def recovery_sweep(params: VehicleParams, track: RandomTrack, defl_rms: float, r
     for recovery in values:
         controller = lqg_at_deflection(params, track, defl_rms, noise, float(recovery))
         rq = noisy_ride_quality(params, controller, track, noise)
-        cases = parameter_errors(params, controller, track, (0.8, 1.0, 1.2), noise)
-        rows.append(RecoveryRow(recovery=float(recovery), q=controller.q, acc=rq.acc, defl=rq.defl, force=rq.force,
-                                margins=margins(model, controller), unstable=sum(not c.stable for c in cases),
-                                worst_acc=max(c.acc for c in cases if c.stable)))
-    return rows
+        errors = parameter_errors(params, controller, track, (0.8, 1.0, 1.2), noise)
+        m = margins(system, controller)
+        rows.append((controller.q, rq.acc, rq.defl, rq.force, m.gain_down, m.gain_up, m.phase_deg, m.crossover_hz,
+                     m.delay_s, np.count_nonzero(~errors.stable), errors.acc[errors.stable].max()))
+    t = np.array(rows)
+    return RecoverySweep(recovery=values, q=t[:, 0], acc=t[:, 1], defl=t[:, 2], force=t[:, 3], gain_down=t[:, 4],
+                         gain_up=t[:, 5], phase_deg=t[:, 6], crossover_hz=t[:, 7], delay_s=t[:, 8],
+                         unstable=t[:, 9].astype(int), worst_acc=t[:, 10])
