@@ -2589,6 +2589,13 @@ refuse(
     lambda: MC(z=dataclasses.replace(_CSZ, rms=np.full_like(_CSZ.rms, NAN))),
     ("z", "rms"),
 )
+_PE_HAND = dict(m_b_factor=[1.0], k_sz_factor=[1.0], stable=[True], acc=[0.2], defl=[0.01], force=[500.0])
+refuse("ParameterErrors", "columns of different lengths (construct)",
+       lambda: rs.ParameterErrors(**{**_PE_HAND, "defl": [0.01, 0.02]}), ("defl", "shape"))
+refuse("ParameterErrors", "stable as 0/1 (construct)", lambda: rs.ParameterErrors(**{**_PE_HAND, "stable": [1]}),
+       "stable")
+refuse("RecoverySweep", "unstable as floats (construct)", lambda: rs.RecoverySweep(*[[0.0]] * 10, [0.5], [0.2]),
+       "unstable")
 refuse("ComfortSeries", "window=0 (construct)", lambda: dataclasses.replace(_CSZ, window=0.0), "window", 0.0)
 refuse("Mode", "modes() output fed as system", lambda: rs.modes(rs.modes(QC)), "system")
 accept(

@@ -3,6 +3,7 @@ Kalman gain and the margins against python-control, the noisy r.m.s. against a s
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import control
@@ -186,6 +187,12 @@ def test_nominal_lqg_has_no_margin_and_recovery_buys_it(nominal):
     assert sweep.gain_up[0] > 1.1 and sweep.unstable[0] == 0
     assert sweep.defl[0] == pytest.approx(SKY.defl, rel=1e-8) and sweep.acc[0] > rs.noisy_ride_quality(
         rs.MK3, nominal, TRACK).acc
+    # the sweep's columns are the per-design results: the same computations, so equal to the last bit
+    lqg = rs.lqg_at_deflection(rs.MK3, TRACK, SKY.defl, rs.SensorNoise(), 1e5)
+    columns = ("gain_down", "gain_up", "phase_deg", "crossover_hz", "delay_s")
+    assert tuple(float(getattr(sweep, name)[0]) for name in columns) == dataclasses.astuple(rs.margins(PLANT, lqg))
+    errors = rs.parameter_errors(rs.MK3, lqg, TRACK, noise=rs.SensorNoise())
+    assert sweep.q[0] == lqg.q and sweep.worst_acc[0] == errors.acc[errors.stable].max()
 
 
 def test_parameter_errors_table():
@@ -193,6 +200,63 @@ def test_parameter_errors_table():
     assert errors.acc.shape == (9,) and errors.stable.all()
     nominal = (errors.m_b_factor == 1.0) & (errors.k_sz_factor == 1.0)
     assert errors.acc[nominal] == pytest.approx([SKY.acc], rel=1e-12)
+
+
+def test_parameter_errors_are_ride_quality_on_the_scaled_plant_case_by_case():
+    errors = rs.parameter_errors(rs.MK3, rs.Skyhook(30e3), TRACK, (0.8, 1.2))
+    assert list(zip(errors.m_b_factor, errors.k_sz_factor)) == [(0.8, 0.8), (0.8, 1.2), (1.2, 0.8), (1.2, 1.2)]
+    for k, (m_b, k_sz) in enumerate(zip(errors.m_b_factor, errors.k_sz_factor)):
+        rq = rs.ride_quality(rs.MK3.replace(m_b=rs.MK3.m_b * m_b, k_sz=rs.MK3.k_sz * k_sz), rs.Skyhook(30e3), TRACK)
+        # the same computation on the same plant: equal to the last bit
+        assert (errors.acc[k], errors.defl[k], errors.force[k]) == (rq.acc, rq.defl, rq.force)
+        assert (errors.acc_pct_g[k], errors.defl_mm[k], errors.force_kN[k]) == (rq.acc_pct_g, rq.defl_mm,
+                                                                                 rq.force_kN)
+
+
+def _hand_made(kind):
+    """A two-entry result of ``kind`` built by hand, as a user would build one to plot or to test."""
+    nan = math.nan
+    if kind is rs.ParameterErrors:
+        return rs.ParameterErrors(m_b_factor=[0.8, 1.2], k_sz_factor=[1.0, 1.0], stable=np.array([True, False]),
+                                  acc=[0.2, nan], defl=[0.01, nan], force=[500.0, nan])
+    return rs.RecoverySweep(recovery=[0.0, 1e5], q=[1e3, 2e3], acc=[0.2, 0.3], defl=[0.01, 0.01], force=[500.0, 400.0],
+                            gain_down=[0.0, 0.0], gain_up=[1.001, 1.1], phase_deg=[0.4, 13.5],
+                            crossover_hz=[1.0, 1.2], delay_s=[math.inf, 0.2], unstable=np.array([3, 0]),
+                            worst_acc=[0.3, 0.4])
+
+
+@pytest.mark.parametrize("kind", [rs.ParameterErrors, rs.RecoverySweep])
+def test_sweep_results_are_read_only_columns_of_one_length(kind):
+    result = _hand_made(kind)
+    for field in dataclasses.fields(result):
+        column = getattr(result, field.name)
+        assert column.shape == (2,) and not column.flags.writeable, field.name
+    with pytest.raises(ValueError, match="read-only"):
+        result.acc[0] = 1.0
+    with pytest.raises(ValueError, match=r"^defl has shape \(1,\); valid: \(2,\), one entry per case"):
+        dataclasses.replace(result, defl=[0.01])
+    with pytest.raises(ValueError, match=r"^force has shape \(1, 2\)"):
+        dataclasses.replace(result, force=[[500.0, 400.0]])
+    with pytest.raises(TypeError, match="^acc = array"):
+        dataclasses.replace(result, acc=["0.2", "0.3"])
+
+
+def test_sweep_results_copy_what_they_are_given():
+    acc = np.array([0.2, 0.3])
+    sweep = dataclasses.replace(_hand_made(rs.RecoverySweep), acc=acc, worst_acc=acc)
+    acc[0] = 9.0
+    assert acc.flags.writeable and sweep.acc[0] == 0.2
+    # worst_acc's display is acc's: the one standard gravity of the package
+    np.testing.assert_array_equal(sweep.worst_acc_pct_g, sweep.acc_pct_g)
+    # numpy's log10 and the C library's may round apart by an ulp: 1e-15 relative, well below any reading in dB
+    np.testing.assert_allclose(sweep.gain_up_db, [20.0 * math.log10(g) for g in sweep.gain_up], rtol=1e-15)
+
+
+def test_the_kinds_of_a_sweep_s_counts_and_flags_are_kept():
+    with pytest.raises(TypeError, match=r"^stable = array\(\[1, 0\]\) is not an array of bools"):
+        dataclasses.replace(_hand_made(rs.ParameterErrors), stable=[1, 0])
+    with pytest.raises(TypeError, match="^unstable = .* is not an array of ints"):
+        dataclasses.replace(_hand_made(rs.RecoverySweep), unstable=[3.0, 0.0])
 
 
 @pytest.mark.parametrize("call, error, text", [
