@@ -10,19 +10,20 @@ below it (import-linter contracts in pyproject.toml, checked by a test):
 * :mod:`railsusp_nb.core` — the numeric core (NumPy, SciPy; never SymPy), in rooms by domain, each a subpackage
   whose ``__init__`` is its public face, each importing only the rooms below it:
 
-  - :mod:`~railsusp_nb.core.systems` — linear systems whatever they model: ``LinearModel``, joining, modes,
-    frequency responses, exact time responses, wheelset delays;
-  - :mod:`~railsusp_nb.core.vehicle` — the parameters, the derived models (quarter car, side view), the track
-    inputs, a coach's geometric filters;
+  - :mod:`~railsusp_nb.core.systems` — linear systems whatever they model: ``LinearModel``, joining, the one
+    Schur/Lyapunov kernel and stability rule, modes, frequency responses, exact time responses, wheelset delays;
+  - :mod:`~railsusp_nb.core.vehicle` — the parameters, the derived models (``quarter_car``, ``coach``), the
+    track inputs (the gradient run as one ``GradientTransition``), a coach's geometric filters;
   - :mod:`~railsusp_nb.core.random` — the response to the random track: stationary r.m.s. (with exact delays),
-    spectra, the Padé lesson, cross-checks;
-  - :mod:`~railsusp_nb.core.control` and :mod:`~railsusp_nb.core.comfort` — controllers and closing the loop;
-    comfort weightings, recordings, recorded comfort;
-  - :mod:`~railsusp_nb.core.design` — ride quality of a design point, maps, trade-off, stability limit;
+    the response to the track and its spectra, the Padé lesson, cross-checks;
+  - :mod:`~railsusp_nb.core.control` and :mod:`~railsusp_nb.core.comfort` — controllers, closing the loop and the one
+    refusal of an unstable loop; comfort weightings, sampled signals, Sperling's index, recordings, recorded comfort;
+  - :mod:`~railsusp_nb.core.design` — ride quality of a design point (quarter car and coach), maps, the
+    trade-off and the best gain (a coach's by its worst end), stability limit;
   - :mod:`~railsusp_nb.core.bound` — the H2 bound, its fronts, LQG, robustness;
 
   beside them ``_checks`` (argument checks), ``threads`` (one BLAS thread while the package computes) and ``units``
-  (display units). The public names are re-exported here;
+  (the one table of display units). The public names are re-exported here;
 * :mod:`railsusp_nb.paper` — the paper's printed numbers, the hypotheses about them and the audit ledger
   (``from railsusp_nb import paper``);
 * :mod:`railsusp_nb.present` — figures, interactive panels (ipywidgets), tables and the build
