@@ -192,8 +192,12 @@ def test_output_outside_the_state_is_refused():
 def test_every_erratum_is_confirmed_and_eqs_2_3_agree():
     found = errata.errata()
     assert len(found) == 5
+    printed = errata.printed_equations()
     for e in found:
         assert e.confirmed, e.label
+        assert e.printed == printed[e.equation], e.label
+    # five checks of four printed equations: eq. (1) fails two (chapter 01 counts both from here)
+    assert [e.equation for e in found] == ["eq. (1)", "eq. (1)", "eq. (9)", "eq. (10)", "skyhook law (§3)"]
     # the printed eq. (1) fails the static check by exactly (3 k_rz - k_sz) z_0 / c_rz
     s = derive.symbols(derive.QUARTER_CAR)
     assert sp.simplify(found[0].printed_residual - errata.z_0 * (3 * s["k_rz"] - s["k_sz"]) / s["c_rz"]) == 0

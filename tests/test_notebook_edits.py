@@ -111,7 +111,7 @@ def test_every_vehicle_dependent_output_changes(stored, edited):
 
 
 def test_no_later_output_claims_the_mk_iii_for_the_edited_vehicle(edited):
-    # the bibliography describes the paper (a quarter of an MK III coach), not the vehicle on the page
+    # the bibliography describes the paper (the MK III body on one suspension), not the vehicle on the page
     for cell in (c for c in _later(edited) if c.get("id") != "references-list"):
         for claim in re.finditer(r"MK III", _text(cell)):
             assert _text(cell)[claim.start():].startswith("MK III with c_rz = 200 kN·s/m"), (cell.get("id"),

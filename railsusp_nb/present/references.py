@@ -14,8 +14,8 @@ __all__ = ["REFERENCES", "bibliography"]
 #: Key → the reference as Markdown (authors, year, title, where, identifiers).
 REFERENCES = MappingProxyType({
     "paper": "*Mathematical Modeling and Control of Active Suspension System for a Quarter Car Railway Vehicle* — "
-             "the paper this workbook reproduces (a quarter of a British Rail MK III coach, Oda–Nishimura air "
-             "spring, skyhook control). Our copy prints no authors, venue or year; its parameters cite Md Yusof "
+             "the paper this workbook reproduces (the whole British Rail MK III body on one lumped Oda–Nishimura "
+             "air spring, skyhook control). Our copy prints no authors, venue or year; its parameters cite Md Yusof "
              "(2010).",
     "oda1970": "Oda, N. and Nishimura, S. (1970). Vibration of air suspension bogies and their design. "
                "*Bulletin of JSME* 13(55), 43–50.",

@@ -54,7 +54,7 @@ BOOK_TITLE = "railsusp: active suspension of a quarter-car railway vehicle"
 #: The paper the workbook reproduces. The project's copy (shared/paper) prints no authors, venue or year, so none
 #: are given here rather than guessed.
 PAPER_CITATION = ("*Mathematical Modeling and Control of Active Suspension System for a Quarter Car Railway "
-                  "Vehicle* (a quarter of a British Rail MK III coach on an Oda–Nishimura air spring, with skyhook "
+                  "Vehicle* (the whole British Rail MK III body on one lumped Oda–Nishimura air spring, with skyhook "
                   "control; vehicle parameters after Md Yusof, 2010).")
 
 #: How to run the chapters live, from the repository root, as the README says.

@@ -62,9 +62,11 @@ def _at_rest_on(expr: sp.Expr) -> sp.Expr:
 
 @dataclass(frozen=True)
 class Erratum:
-    """A printed equation, its correction from the derivation, and the checks that tell them apart."""
+    """A printed equation (``equation``, its name in :func:`printed_equations`), its correction from the derivation,
+    and the check that tells them apart; one equation may fail several checks."""
 
     label: str
+    equation: str
     printed: sp.Eq
     corrected: sp.Eq
     check: str
@@ -94,6 +96,7 @@ def errata() -> list[Erratum]:
     found = [
         Erratum(
             label="eq. (1), air-spring mid-point",
+            equation="eq. (1)",
             printed=printed["eq. (1)"],
             corrected=sp.Eq(zd_mp, derived[zd_mp]),
             check="static check: vehicle lifted rigidly by z_0 and at rest, so all springs are unstrained and "
@@ -103,6 +106,7 @@ def errata() -> list[Erratum]:
         ),
         Erratum(
             label="eq. (1) against the force balance printed just above it",
+            equation="eq. (1)",
             printed=printed["eq. (1)"],
             corrected=sp.Eq(zd_mp, balance_solved),
             check="difference from the printed force balance solved for ż_mp (must be 0)",
@@ -114,6 +118,7 @@ def errata() -> list[Erratum]:
                              ("eq. (10), bogie with skyhook", "eq. (10)", zdd_b)):
         found.append(Erratum(
             label=label,
+            equation=key,
             printed=printed[key],
             corrected=sp.Eq(rate, skyhook[rate]),
             check="difference from the derived equation with f_act = −c_sky ż_v (k_sz k_mp has units N²/m², "
@@ -124,6 +129,7 @@ def errata() -> list[Erratum]:
     printed_law = _derived_rates(printed["skyhook law (§3)"].rhs)[zdd_v]
     found.append(Erratum(
         label="skyhook law (§3): ż_b is the bogie velocity",
+        equation="skyhook law (§3)",
         printed=printed["skyhook law (§3)"],
         corrected=sp.Eq(f_act, -c_sky * zd_v),
         check="difference of the body equation it gives from the paper's own eq. (9) with k_mp → z_mp "
