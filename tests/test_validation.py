@@ -527,6 +527,11 @@ CASES = {
         (lambda: paper.optimum_gain(c_range=(1e5, 1e3)), ValueError, "c_range"),
         (lambda: paper.optimum_gain(track=31.0), TypeError, "track"),
     ],
+    "budget_best_gain": [
+        (lambda: paper.budget_best_gain(rs.MK3, 31.0), TypeError, "track"),
+        (lambda: paper.budget_best_gain(rs.MK3, TRACK, c_max=10.0), ValueError, "c_max"),
+        (lambda: paper.budget_best_gain(rs.MK3, TRACK, sigmas=-1.0), ValueError, "sigmas"),
+    ],
     "printed_eq1_drift": [
         (lambda: paper.printed_eq1_drift(durations=(200.0, 50.0)), ValueError, "durations"),
         (lambda: paper.printed_eq1_drift(seeds=()), ValueError, "seeds"),

@@ -4,20 +4,18 @@ computed here from the package, on the paper's track and operating point."""
 
 from __future__ import annotations
 
-import numpy as np
 from scipy.optimize import minimize_scalar
 
 from ..core.control import Skyhook
-from ..core.design import best_gain, design_point, ride_quality, sweep
+from ..core.design import ride_quality
 from ..core.vehicle import MK3, RandomTrack
+from ..paper.experiments import budget_best_gain
 from ..paper.printed import PAPER_OPERATING_POINT as POINT
 from ._framework import Exercise, register
 
 TRACK = RandomTrack(A_r=POINT.A_r, speed=POINT.speed)
 #: Exercise 05.1: the ideal law's gain [N·s/m] and the climb.
 CLIMB_GAIN, CLIMB_GRADIENT = 50e3, 0.02
-#: The gains of the chapter's section 2 [N·s/m]: 0 to 300 kN·s/m in 1 kN·s/m steps.
-GAINS = np.arange(0.0, 300.5e3, 1e3)
 
 
 def climb_offset() -> float:
@@ -37,9 +35,7 @@ def least_deflection_gain() -> float:
 def best_gain_at_paper_cutoff() -> float:
     """The best gain [kN·s/m] on the 1 kN·s/m grid at f_c = 0.1 Hz by the chapter's criterion: least r.m.s.
     acceleration with r.m.s. deflection and gradient peak + 3σ no larger than the passive vehicle's."""
-    passive = design_point(sweep(MK3, TRACK, c_sky=[0.0], fc=[POINT.fc]), 0)
-    result = sweep(MK3, TRACK, c_sky=GAINS, fc=[POINT.fc], zeta=POINT.zeta)
-    return best_gain(result, max_defl=passive.defl, max_travel=passive.travel(3.0), sigmas=3.0).c_sky_kNs
+    return budget_best_gain(MK3, TRACK, POINT.fc, POINT.zeta, c_max=300e3).c_sky_kNs
 
 
 register(Exercise(

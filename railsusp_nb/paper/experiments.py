@@ -1,6 +1,7 @@
 """Experiments on the paper's own claims, run on our derived model: the step test (§2, Figures 3–6), the
-gradient transition (§2, §3) and the gain that minimises an r.m.s. figure (§3, "30 kN·s/m gives the best
-outcome")."""
+gradient transition (§2, §3), and the best gain (§3, "30 kN·s/m gives the best outcome") read two ways — the gain
+that minimises one r.m.s. figure, and the workbook's one design rule, the least acceleration within the passive
+vehicle's budgets (:func:`budget_best_gain`, which chapters 05, 06 and 07 all quote)."""
 
 from __future__ import annotations
 
@@ -12,17 +13,33 @@ from scipy import optimize
 
 from ..core import _checks
 from ..core.control import Skyhook, close_loop
-from ..core.design import RideQuality, ride_quality, stability_limit
+from ..core.design import DesignPoint, RideQuality, best_gain, design_point, ride_quality, stability_limit, sweep
 from ..core.systems import NotStableError, simulate
 from ..core.vehicle import MK3, RandomTrack, VehicleParams, gradient_velocity, quarter_car, step_velocity, time_grid
 from .printed import PAPER_OPERATING_POINT as P
 
-__all__ = ["GainOptimum", "optimum_gain", "StepResult", "step_test", "GradientResult", "gradient_test"]
+__all__ = ["GainOptimum", "optimum_gain", "budget_best_gain", "StepResult", "step_test", "GradientResult",
+           "gradient_test"]
 
 
 def _track(track: object) -> RandomTrack:
     __tracebackhide__ = True
     return _checks.instance("track", track, RandomTrack, "a RandomTrack, e.g. railsusp_nb.RandomTrack(2.5e-7, 31.0)")
+
+
+def budget_best_gain(params: VehicleParams = MK3, track: RandomTrack = RandomTrack(), fc: float | None = 0.1,
+                     zeta: float = 0.7, c_max: float = 300e3, sigmas: float = 3.0) -> DesignPoint:
+    """The best skyhook gain by the workbook's one design rule (:func:`railsusp_nb.best_gain`): the least r.m.s.
+    body acceleration on the 1 kN·s/m grid from 0 to ``c_max`` [N·s/m] at the cut-off ``fc`` [Hz], with the r.m.s.
+    secondary deflection and the worst excursion (gradient peak + ``sigmas`` σ) no larger than the passive
+    vehicle's — the active suspension needs no more travel than the passive one it replaces. Chapter 05 derives
+    the rule, chapter 07 applies it to slow actuators and the audit (chapter 06) judges the paper's claim by it."""
+    __tracebackhide__ = True
+    track = _track(track)
+    c_max = _checks.within("c_max", c_max, 1e3, 1e7, "N*s/m")
+    passive = design_point(sweep(params, track, c_sky=[0.0], fc=[fc], zeta=zeta), 0)
+    result = sweep(params, track, c_sky=np.arange(0.0, c_max + 0.5e3, 1e3), fc=[fc], zeta=zeta)
+    return best_gain(result, max_defl=passive.defl, max_travel=passive.travel(sigmas), sigmas=sigmas)
 
 
 @dataclass(frozen=True)

@@ -14,7 +14,7 @@ from ..core.random import stationary_rms
 from ..core.systems import LinearModel, modes, simulate
 from ..core.units import in_pct_g
 from ..core.vehicle import MK3, RandomTrack, VehicleParams, quarter_car, step_velocity, time_grid
-from .experiments import GradientResult, gradient_test, optimum_gain, step_test
+from .experiments import GradientResult, budget_best_gain, gradient_test, optimum_gain, step_test
 from .hypotheses import (MisSignedSkyhook, PrintedSkyhook, checked_track, lifted_equilibrium, open_loop_ride_quality,
                          printed_eq1_drift, printed_eq1_model, speed_in_km_h)
 from .printed import (PAPER_ACTIVE, PAPER_OPERATING_POINT as P, PAPER_PASSIVE, PAPER_ROUGHNESS_AS_PRINTED, PAPER_TABLE4,
@@ -299,6 +299,7 @@ def _table3_claims(p: VehicleParams, track: RandomTrack, fast: RandomTrack) -> l
     as_printed = [ride_quality(p, PrintedSkyhook(row.c_sky, fc=None), track).acc / row.c_sky for row in PAPER_ACTIVE]
     optimum = optimum_gain(p, track=track)
     optimum_d = optimum_gain(p, track=track, criterion="defl")
+    budgeted = budget_best_gain(p, track, P.fc, P.zeta)
     return out + [
         Claim("Table 3: rows 40-50 proportional to c_sky", "implied", f"within {100 * spread:.1f} %", "Derived",
               "every column / c_sky is constant to the printed digits: the signature of a response to a force that "
@@ -313,10 +314,12 @@ def _table3_claims(p: VehicleParams, track: RandomTrack, fast: RandomTrack) -> l
               "all of the paper's gains; the law as printed (bogie velocity) rises too, but not in proportion: "
               f"acc / c_sky varies by {100 * (max(as_printed) / min(as_printed) - 1):.0f} % over the paper's gains"),
         Claim("§3, Fig. 11: c_sky = 30 gives the best outcome", "30 kN s/m",
-              f"acc {optimum.c_sky / 1e3:.0f}, defl {optimum_d.c_sky / 1e3:.0f} kN s/m", "Assumed",
-              "not supported: our r.m.s. acceleration falls up to near the practical law's stability limit "
-              f"({optimum.limit / 1e3:.0f} kN s/m), the deflection is least at {optimum_d.c_sky / 1e3:.0f} kN s/m; "
-              "30 is best only within the paper's rising Table 3"),
+              f"{budgeted.c_sky_kNs:.0f} kN s/m within the passive budgets", "Derived",
+              f"close, by the workbook's design rule (chapters 05, 07): the least acceleration with no more r.m.s. "
+              f"deflection and travel than the passive vehicle is at {budgeted.c_sky_kNs:.0f} kN s/m at f_c = "
+              f"{P.fc:g} Hz; not as an unconstrained optimum: our r.m.s. acceleration alone falls up to near the "
+              f"practical law's stability limit ({optimum.limit / 1e3:.0f} kN s/m), the deflection alone is least at "
+              f"{optimum_d.c_sky / 1e3:.0f} kN s/m"),
     ]
 
 
