@@ -44,6 +44,8 @@ class Verdict:
 
 
 EXERCISES: dict[str, Exercise] = {}
+#: Each exercise's right answer, computed once (from the package's fixed parameter sets) when first graded.
+_EXPECTED: dict[str, object] = {}
 
 
 def register(exercise: Exercise) -> Exercise:
@@ -178,6 +180,30 @@ def _malformed(answer: object, expected: object, unit: str) -> str | None:
     return f"the answer must be {_kind(expected, unit)}; you gave {_described(answer)}{_advice(answer, expected)}"
 
 
+#: The slips a check names, as the factor between a slipped answer and the right one: a unit off by a thousand
+#: (mm for m, kN for N), a percentage for a fraction.
+_SLIPS = ((1e3, "1000 times", "a unit a thousand times too small, e.g. mm for m or N for kN"),
+          (1e-3, "1/1000 of", "a unit a thousand times too large, e.g. m for mm or kN for N"),
+          (1e2, "100 times", "a percentage for a fraction"),
+          (1e-2, "1/100 of", "a fraction for a percentage"))
+
+
+def _slip(answer: Real, expected: Real, unit: str, rtol: float) -> str | None:
+    """What common slip turns the right answer into ``answer`` (a wrong sign, a factor of 1000 or 100), in words
+    for a student that do not give the answer away; ``None`` if none does."""
+    if float(expected) == 0.0:
+        return None
+    ratio = float(answer) / float(expected)
+    sign = " and the wrong sign" if ratio < 0 else ""
+    unit_words = f" The answer is in {unit}." if unit else ""
+    for factor, times, cause in _SLIPS:
+        if math.isclose(abs(ratio), factor, rel_tol=rtol):
+            return f"your answer is {times} the right one{sign}: {cause}?{unit_words}"
+    if math.isclose(ratio, -1.0, rel_tol=rtol):
+        return "your answer has the right size but the wrong sign."
+    return None
+
+
 def _exercise(key: object) -> Exercise:
     """The registered exercise ``key``: ``TypeError`` for a key that is not a text, ``ValueError`` naming the
     valid keys for an unknown one."""
@@ -214,13 +240,18 @@ def grade(key: str, answer: object = None) -> Verdict:
     if answer is None:
         return Verdict(key, "unanswered", f"Exercise {key}: not answered yet — put your answer in the cell above "
                                           "and run both cells again.")
-    expected = exercise.expected()
+    if key not in _EXPECTED:
+        _EXPECTED[key] = exercise.expected()
+    expected = _EXPECTED[key]
     problem = _malformed(answer, expected, exercise.unit)
     if problem:
         return Verdict(key, "wrong", f"Exercise {key}: not yet — {problem}.")
     if _matches(answer, expected, exercise.rtol):
         return Verdict(key, "right", f"Exercise {key}: right — {_shown(answer)}{unit}.")
     hint = f" Hint: {exercise.hint}" if exercise.hint else ""
+    slip = _slip(answer, expected, exercise.unit, exercise.rtol) if _is_number(expected) else None
+    if slip:
+        return Verdict(key, "wrong", f"Exercise {key}: not yet — {slip}{hint}")
     tolerance = f" (to within {100 * exercise.rtol:g} %)" if isinstance(expected, Real) else ""
     return Verdict(key, "wrong", f"Exercise {key}: not yet — {_shown(answer)}{unit} is not the answer{tolerance}."
                                  f"{hint}")
