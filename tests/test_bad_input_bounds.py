@@ -13,6 +13,7 @@ import pytest
 import railsusp_nb as rs
 from railsusp_nb.core.bound import Q_RANGE, h2_problem
 from railsusp_nb.core.control import InactiveConstraint, evaluate
+from mp_lyapunov import lyapunov
 
 TRACK = rs.RandomTrack(2.5e-7, 31.0)
 PASSIVE = rs.ride_quality(rs.MK3, None, TRACK)
@@ -152,21 +153,9 @@ def test_no_public_entry_point_leaks_the_internal_exception():
 def _reference(problem, q, dps=30):
     """E[acc²], E[defl²] of the LQ optimum at q by Newton–Kleinman in ``dps`` digits from the double gain."""
     mpmath.mp.dps = dps
-    n = problem.A.shape[0]
     A, b, g = (mpmath.matrix(x.tolist()) for x in (problem.A, problem.b, problem.g))
     ca, cd = (mpmath.matrix(s.c.tolist()) for s in (problem.objective, problem.constraints[0]))
     da = mpmath.mpf(problem.objective.d)
-
-    def lyapunov(F, M):                                     # Fᵀ P + P F + M = 0 by Kronecker products
-        big = mpmath.zeros(n * n, n * n)
-        for i in range(n):
-            for j in range(n):
-                for k in range(n):
-                    big[i * n + j, k * n + j] += F[k, i]
-                    big[i * n + j, i * n + k] += F[k, j]
-        x = mpmath.lu_solve(big, mpmath.matrix([-M[i, j] for i in range(n) for j in range(n)]))
-        return mpmath.matrix([[x[i * n + j] for j in range(n)] for i in range(n)])
-
     K = mpmath.matrix(evaluate(problem, np.array([q])).K.tolist())
     for _ in range(6):
         e0 = ca + da * K

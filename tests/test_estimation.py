@@ -12,6 +12,7 @@ import pytest
 
 import railsusp_nb as rs
 from railsusp_nb.core.bound import h2_problem
+from mp_lyapunov import lyapunov
 
 TRACK = rs.RandomTrack(2.5e-7, 31.0)
 SKY = rs.ride_quality(rs.MK3, rs.Skyhook(30e3, 0.1, 0.7), TRACK)
@@ -38,14 +39,7 @@ def _filter_riccati_gain(A, G, W, C, V, digits=40):
         for _ in range(100):
             F = A_ - S * C_.T * Vinv * C_
             Q = S * C_.T * Vinv * C_ * S + G_ * W_ * G_.T
-            K = mp.zeros(n * n, n * n)
-            for i in range(n):
-                for j in range(n):
-                    for k in range(n):
-                        K[i * n + j, k * n + j] += F[i, k]
-                        K[i * n + j, i * n + k] += F[j, k]
-            x = mp.lu_solve(K, -mp.matrix([Q[i, j] for i in range(n) for j in range(n)]))
-            new = mp.matrix([[x[i * n + j] for j in range(n)] for i in range(n)])
+            new = lyapunov(F.T, Q)                  # F S + S Fᵀ + Q = 0
             done = mp.mnorm(new - S, 1) <= mp.mpf(10) ** (5 - digits) * mp.mnorm(new, 1)
             S = new
             if done:
