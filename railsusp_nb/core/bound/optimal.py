@@ -638,7 +638,7 @@ def _closed(params: VehicleParams, controller: Controller) -> LinearModel:
     __tracebackhide__ = True
     try:
         return close_loop(quarter_car(params), controller)
-    except NotStableError:
+    except NotStableError:          # a ValueError too, but already the package's one refusal of an unstable loop
         raise
     except ValueError as error:
         raise ValueError(f"controller = {controller!r:.80} cannot be closed around the quarter car ({error}); valid: "

@@ -143,10 +143,13 @@ def margins(system: LinearModel, controller: Controller) -> Margins:
     A, B, C, D = loop_at_actuator(system, controller)
     if not _stable(A, B, C, D, 1.0):
         loop = 1.0 - float(D[0, 0])
-        closed = A + B @ C / loop if abs(loop) >= 1e-12 else np.full_like(A, math.inf)
-        poles = np.linalg.eigvals(closed) if abs(loop) >= 1e-12 else np.array([math.inf])
+        if abs(loop) >= 1e-12:
+            closed = A + B @ C / loop
+            poles, scale = np.linalg.eigvals(closed), np.abs(closed).max()
+        else:                        # a direct feedthrough of 1: the loop has no finite closed form
+            poles, scale = np.array([math.inf]), math.inf
         try:            # the test of _stable, worded as every other path words it
-            refuse_unstable(poles.real, poles.imag, np.abs(closed).max())
+            refuse_unstable(poles.real, poles.imag, scale)
         except NotStableError as exc:
             raise unstable_loop(controller, exc) from None
     grid = np.geomspace(*_K_RANGE, 801)
