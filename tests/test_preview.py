@@ -74,6 +74,29 @@ def test_the_bound_lies_below_the_local_skyhook(name, speed):
     assert max(b.defl_front, b.defl_rear) <= budget * (1.0 + 1e-10)
 
 
+@pytest.mark.parametrize("name", COACHES)
+@pytest.mark.parametrize("speed", [31.0, 55.0])
+@pytest.mark.parametrize("at", ["passive", "skyhook"])
+def test_the_bound_lies_below_the_reference_without_memory(name, speed, at):
+    params, track = COACHES[name], rs.RandomTrack(2.5e-7, speed)
+    budget = _budget(params, None if at == "passive" else rs.Skyhook(30e3), track)[1]
+    bound = rs.coach_bound(params, track, budget)
+    blind = rs.coach_bound(params, track, budget, preview=False)
+    assert blind.preview is False and bound.preview is True
+    # the reference meets the same budgets (the search's 1e-11 in log mean square) …
+    assert max(blind.defl_front, blind.defl_rear) <= budget * (1.0 + 1e-10)
+    # … so it is a causal controller the bound bounds; its margin is at least 2 % here, far above round-off
+    assert bound.acc < blind.acc
+    # the reference's closed form (the kernel's constant parts alone) against the package's exact delayed loop of
+    # its realised controller, which on the wheelsets' taps is the law itself (no cell average: the kernel is
+    # constant between wheelsets): two independent exact computations, each ~1e-12 of the r.m.s.
+    loop = rs.ride_quality(params, blind.controller, track)
+    for field in ("acc_front", "acc_rear", "acc_centre", "defl_front", "defl_rear", "force_front", "force_rear"):
+        assert math.isclose(getattr(loop, field), getattr(blind, field), rel_tol=1e-9), field
+    # the excess is a difference of two sums of the same cell energies: zero up to their round-off
+    assert abs(blind.controller_excess) < 1e-12
+
+
 def test_a_larger_budget_never_gives_a_larger_bound():
     budgets = np.geomspace(3e-3, 2e-2, 8)
     acc = [rs.coach_bound(rs.MK3_COACH, TRACK, d).acc for d in budgets]

@@ -147,9 +147,11 @@ def _weights(lam: np.ndarray) -> np.ndarray:
 class _Design:
     """The preview-LQ optimum at multipliers ``lam``: Riccati solution P, gain K, R, S = B R⁻¹ Bᵀ, the closed loop
     A_c, the kernel's (κ_i, k̄_i) on each interval, the Lagrangian's minimum ``J`` [its units: (m/s²)²] and without
-    the feed-forward ``J0``, and the mean squares of :data:`PREVIEW_SIGNALS`."""
+    the feed-forward ``J0`` (``preview`` false: the state feedback alone, ``J`` = ``J0``), and the mean squares of
+    :data:`PREVIEW_SIGNALS`."""
 
     lam: np.ndarray
+    preview: bool
     J: float
     J0: float
     mean_squares: np.ndarray
@@ -168,9 +170,10 @@ def _gramian_difference(A: np.ndarray, x: np.ndarray, E: np.ndarray) -> np.ndarr
     return Z - E @ Z @ E.T
 
 
-def _design(plant: _Plant, lam: np.ndarray, intensity: float) -> _Design:
-    """The optimum at ``lam`` (module docstring). ``ValueError`` if the Riccati equation has no stabilising
-    solution there."""
+def _design(plant: _Plant, lam: np.ndarray, intensity: float, preview: bool = True) -> _Design:
+    """The optimum at ``lam`` (module docstring); with ``preview`` false the state feedback u = −K x alone, its
+    kernel zero and its mean squares those of the real coach under it. ``ValueError`` if the Riccati equation has no
+    stabilising solution there."""
     w = _weights(lam)
     A, B, C, D = plant.A, plant.B, plant.C, plant.D
     Q, N, R = C.T @ (w[:, None] * C), C.T @ (w[:, None] * D), D.T @ (w[:, None] * D)
@@ -213,9 +216,16 @@ def _design(plant: _Plant, lam: np.ndarray, intensity: float) -> _Design:
         k = Ek + kb
     m = plant.jumps[0]
     c += m @ P @ m + 2.0 * k @ m
+    J0 = float(intensity * (c + benefit))
+    if not preview:
+        # without memory the law keeps the kernel's constant parts k̄_i: a gain on the rail differences d_j now
+        kappa = [np.zeros(n)] * len(kappa)
+        mean_squares = intensity * _energies(plant, K, R, S, X, A_c, kappa, kbar)
+        return _Design(lam=lam, preview=False, P=P, K=K, R=R, S=S, A_c=A_c, kappa=tuple(kappa), kbar=tuple(kbar),
+                       J=float(w @ mean_squares), J0=J0, mean_squares=mean_squares)
     energies = _energies(plant, K, R, S, X, A_c, kappa, kbar)
-    return _Design(lam=lam, P=P, K=K, R=R, S=S, A_c=A_c, kappa=tuple(kappa), kbar=tuple(kbar), J=float(intensity * c),
-                   J0=float(intensity * (c + benefit)), mean_squares=intensity * energies)
+    return _Design(lam=lam, preview=True, P=P, K=K, R=R, S=S, A_c=A_c, kappa=tuple(kappa), kbar=tuple(kbar), J=float(intensity * c),
+                   J0=J0, mean_squares=intensity * energies)
 
 
 def _energies(plant: _Plant, K: np.ndarray, R: np.ndarray, S: np.ndarray, X: np.ndarray, A_c: np.ndarray,
@@ -358,16 +368,16 @@ class CoachBound(CoachRideQuality):
 
     ``multipliers`` maps :data:`PREVIEW_MULTIPLIERS` to their values; ``active`` names the budgets that bind
     (``"defl_front"``, ``"defl_rear"``, ``"force_front"``, ``"force_rear"``; held with equality to 1e−11 in log mean
-    square); ``lagrangian`` [(m/s²)²] is the Lagrangian's minimum at the multipliers, the cost the second method
-    checks, and ``no_preview`` the same Lagrangian of the state feedback alone (the gain K without the feed-forward);
-    ``controller`` is the realisable law (:class:`PreviewFeedback`) and ``controller_excess`` the relative amount by
+    square); ``preview`` says whether the law uses the stored track (``coach_bound(..., preview=False)`` is the
+    reference without it); ``lagrangian`` [(m/s²)²] is the Lagrangian at the multipliers, the cost the second method
+    checks; ``controller`` is the realisable law (:class:`PreviewFeedback`) and ``controller_excess`` the relative amount by
     which its Lagrangian exceeds ``lagrangian`` (exact: module docstring); ``poles`` the eigenvalues of A − B K."""
 
     acc: float
     multipliers: dict[str, float]
     active: tuple[str, ...]
+    preview: bool
     lagrangian: float
-    no_preview: float
     controller: PreviewFeedback = field(repr=False)
     controller_excess: float
     poles: np.ndarray = field(repr=False)
@@ -422,7 +432,7 @@ def _result(plant: _Plant, design: _Design, params: CoachParams, intensity: floa
                       force_rear=rms["f_act_rear"], weighting=None,
                       acc=math.sqrt(0.5 * (design.mean_squares[1] + design.mean_squares[2])),
                       multipliers=dict(zip(PREVIEW_MULTIPLIERS, design.lam.tolist())), active=active,
-                      lagrangian=design.J, no_preview=design.J0, controller=controller, controller_excess=excess,
+                      preview=design.preview, lagrangian=design.J, controller=controller, controller_excess=excess,
                       poles=np.linalg.eigvals(design.A_c))
 
 
@@ -447,21 +457,24 @@ def _multipliers(value: object) -> np.ndarray:
 
 
 @single_threaded
-def preview_design(params: CoachParams, track: RandomTrack, multipliers: dict[str, float]) -> CoachBound:
+def preview_design(params: CoachParams, track: RandomTrack, multipliers: dict[str, float], *, preview: bool = True
+                   ) -> CoachBound:
     """The preview-LQ optimum (module docstring) of the coach ``params`` on ``track`` at fixed ``multipliers``
-    (keys of :data:`PREVIEW_MULTIPLIERS`, missing ones 0), with no budget: a point of the bound's front. ``active``
-    is empty. ``ValueError`` naming a bad multiplier, or if the Riccati equation has no stabilising solution."""
+    (keys of :data:`PREVIEW_MULTIPLIERS`, missing ones 0), with no budget: a point of the bound's front
+    (``preview=False``: of the reference without memory, as in :func:`coach_bound`). ``active`` is empty.
+    ``ValueError`` naming a bad multiplier, or if the Riccati equation has no stabilising solution."""
     __tracebackhide__ = True
     _arguments(params, track)
     lam = _multipliers(multipliers)
     plant = _plant(params, track.speed)
-    return _result(plant, _design(plant, lam, track.intensity), params, track.intensity, ())
+    return _result(plant, _design(plant, lam, track.intensity, _checks.instance("preview", preview, bool, "True or False")), params,
+                   track.intensity, ())
 
 
 _BUDGET_NAMES = ("defl_front", "defl_rear", "force_front", "force_rear")
 
 
-def _solve(plant: _Plant, W: float, budgets: dict[int, float], lam0: np.ndarray) -> _Design:
+def _solve(plant: _Plant, W: float, budgets: dict[int, float], lam0: np.ndarray, preview: bool) -> _Design:
     """Newton's method on s = log λ of the binding budgets ``budgets`` (index of :data:`PREVIEW_MULTIPLIERS` → mean
     square), the others held at ``lam0``: F(s) = log E[s_k²] − log budget_k with a forward-difference Jacobian
     (step 1e−6 in s) and a backtracking line search on |F|. Converged at |F| < 1e−11, or at the round-off floor
@@ -476,7 +489,7 @@ def _solve(plant: _Plant, W: float, budgets: dict[int, float], lam0: np.ndarray)
     def at(s: np.ndarray) -> tuple[_Design, np.ndarray]:
         trial = lam.copy()
         trial[keys] = np.exp(s)
-        d = _design(plant, trial, W)
+        d = _design(plant, trial, W, preview)
         return d, np.log(d.mean_squares[3 + np.array(keys)]) - target
 
     s = np.log(lam[keys])
@@ -531,13 +544,13 @@ class _Inactive(ValueError):
         self.index = index
 
 
-def _start(plant: _Plant, W: float, defl_ms: float) -> float:
+def _start(plant: _Plant, W: float, defl_ms: float, preview: bool) -> float:
     """Equal deflection multipliers q [s⁻⁴] whose larger end deflection is near the budget: the scan of
     :data:`_Q_SCAN` interpolated in log–log. ``ValueError`` naming ``defl_rms`` and the range if it is outside."""
     __tracebackhide__ = True
     scanned = []
     for q in _Q_SCAN:
-        d = _design(plant, np.array([q, q, 0.0, 0.0]), W)
+        d = _design(plant, np.array([q, q, 0.0, 0.0]), W, preview)
         scanned.append((math.log(q), math.log(max(d.mean_squares[3], d.mean_squares[4]))))
     target = math.log(defl_ms)
     for (a, fa), (b, fb) in zip(scanned[:-1], scanned[1:]):
@@ -551,8 +564,8 @@ def _start(plant: _Plant, W: float, defl_ms: float) -> float:
 
 
 @single_threaded
-def coach_bound(params: CoachParams, track: RandomTrack, defl_rms: float, force_rms: float | None = None
-                ) -> CoachBound:
+def coach_bound(params: CoachParams, track: RandomTrack, defl_rms: float, force_rms: float | None = None, *,
+                preview: bool = True) -> CoachBound:
     """The H2 bound with wheelbase preview (module docstring): the least (E[z̈_front²] + E[z̈_rear²])/2 over all
     causal controllers that know the coach's state and the track its leading wheelset has run over, on ``track`` at
     its speed, with each end's r.m.s. secondary deflection <= ``defl_rms`` [m] and, if given, each end's r.m.s.
@@ -560,8 +573,18 @@ def coach_bound(params: CoachParams, track: RandomTrack, defl_rms: float, force_
     ``f_act_rear``, those of :class:`railsusp_nb.Skyhook` on a coach). Returns a :class:`CoachBound` with the
     realisable law.
 
+    ``preview=False`` gives the reference without memory of the track, against which preview is worth something:
+    the LQ law that knows the coach's whole state now — its vehicle states and the rail height under every
+    wheelset — designed as if the four rails were independent random walks: u = −K x − R⁻¹Bᵀ P_d d with the same
+    Riccati gain K and, on the rail differences d_j, the optimal gain of a constant disturbance,
+    A_cᵀ P_d + P a = 0 (the kernel's constant parts k̄_i alone: module docstring), its multipliers searched so that
+    the real coach, every wheelset delayed exactly, meets the same budgets. Its :attr:`CoachBound.controller` has
+    gains on the wheelsets' taps only. It is the quarter car's bound (:func:`railsusp_nb.h2_bound`) made on each
+    wheelset's own rail — what a design that ignores the wheelbase does — and bounds nothing: the difference from
+    the bound is what such a design leaves of the wheelbase's worth.
+
     ``defl_rms`` must lie between the larger end deflections of the bound at equal multipliers q = 1e8 and 1e−4 s⁻⁴
-    (where the Riccati solution is reliable; for MK III at 31 m/s on the default track 9.5 µm to 37 mm). A budget
+    (where the Riccati solution is reliable; with preview, for MK III at 31 m/s on the default track 9.5 µm to 37 mm). A budget
     that cannot bind — a force budget above the design's force without it, one end's deflection budget looser than
     its force budget allows — gives the design without it (:attr:`CoachBound.active` names those that bind). The
     multipliers are found by Newton's method on the binding budgets. Raises ``TypeError``/``ValueError`` naming a
@@ -576,11 +599,12 @@ def coach_bound(params: CoachParams, track: RandomTrack, defl_rms: float, force_
     """
     __tracebackhide__ = True
     _arguments(params, track)
+    preview = _checks.instance("preview", preview, bool, "True or False")
     defl = _checks.positive("defl_rms", defl_rms, "m")
     force = None if force_rms is None else _checks.positive("force_rms", force_rms, "N (or None: no budget)")
     plant = _plant(params, track.speed)
     W = track.intensity
-    q0 = _start(plant, W, defl * defl)
+    q0 = _start(plant, W, defl * defl, preview)
     limits = {0: defl * defl, 1: defl * defl}
     if force is not None:
         limits.update({2: force * force, 3: force * force})
@@ -588,7 +612,7 @@ def coach_bound(params: CoachParams, track: RandomTrack, defl_rms: float, force_
     lam = np.array([q0, q0, 0.0, 0.0])
     for _ in range(8):                  # the active set: each budget in or out a few times at most
         try:
-            design = _solve(plant, W, budgets, lam)
+            design = _solve(plant, W, budgets, lam, preview)
         except _Inactive as inactive:
             del budgets[inactive.index]
             lam[inactive.index] = 0.0
