@@ -31,12 +31,13 @@ below it (import-linter contracts in pyproject.toml, checked by a test):
   (``from railsusp_nb.present import plots, widgets``).
 """
 
-from .core.bound import (LQG, Bound, BoundFront, CoachBound, Crossover, Headline, Margins, NoiseSweep,
-                         ParameterErrors, PreviewFeedback, RecoverySweep, SensorNoise, SkyhookFront, StateFeedback,
-                         bound_front, coach_bound, crossovers, gradient_bound, gradient_settled, h2_bound, headline,
-                         least_deflection, loop_response, lqg_at_deflection, margins, noise_sweep, noisy_ride_quality,
-                         noisy_rms, parameter_errors, preview_design, recovery_sweep, sampled_preview_cost,
-                         simulate_with_noise, skyhook_front, skyhook_fronts, track_problem, with_sensor_noise)
+from .core.bound import (LQG, Bound, BoundFront, CoachBound, Crossover, Headline, Margins, NoiseSweep, ParameterErrors,
+                         PreviewFeedback, PreviewWorth, RecoverySweep, SensorNoise, SkyhookFront, StateFeedback,
+                         bound_front, coach_bound, crossovers, floor_rms, gradient_bound, gradient_settled, h2_bound,
+                         headline, least_deflection, loop_response, lqg_at_deflection, margins, noise_sweep,
+                         noisy_ride_quality, noisy_rms, parameter_errors, preview_design, preview_worth, recovery_sweep,
+                         sampled_preview_cost, simulate_with_noise, skyhook_front, skyhook_fronts, track_problem,
+                         with_sensor_noise)
 from .core.comfort import (EXAMPLE_RIDE, WEIGHTINGS, ComfortReport, ComfortSeries, GainErrorTable, MeanComfort,
                            Recording, Weighting, comfort_report, comfort_series, evaluated_band, gain_error_table,
                            mean_comfort, read_recording, recording_from_response, sperling_gain, sperling_index,
@@ -86,6 +87,7 @@ __all__ = [
     "NotStableError",
     "ParameterErrors",
     "PreviewFeedback",
+    "PreviewWorth",
     "ROLES",
     "RandomTrack",
     "Recording",
@@ -114,6 +116,7 @@ __all__ = [
     "design_point",
     "evaluated_band",
     "feedback",
+    "floor_rms",
     "frequency_response",
     "gain_error_table",
     "geometric_filters",
@@ -144,6 +147,7 @@ __all__ = [
     "parameter_errors",
     "pareto_front",
     "preview_design",
+    "preview_worth",
     "quarter_car",
     "read_recording",
     "recording_from_response",

@@ -184,3 +184,21 @@ def test_the_controller_refuses_gains_of_the_wrong_shape(at_passive):
     # the wheelsets of another coach are not where the taps are: refused where the loop is joined
     with pytest.raises(ValueError, match="enters at x"):
         rs.close_loop(rs.coach(rs.MANCHESTER_BENCHMARK), c)
+
+
+def test_preview_worth_sets_the_designs_at_one_budget():
+    local, budget = _budget(rs.MK3_COACH, rs.Skyhook(30e3), TRACK)
+    worth = rs.preview_worth(rs.MK3_COACH, TRACK, budget)
+    # the pitch ratio 1 is the local pair exactly (the modal docstring's convention): the same loop by two routes
+    pair = rs.ride_quality(rs.MK3_COACH, rs.ModalSkyhook(30e3, 30e3 * rs.MK3_COACH.l ** 2), TRACK)
+    assert math.isclose(pair.acc_rear, local.acc_rear, rel_tol=1e-10)
+    assert worth.local == local
+    # the modal design meets the budget and is no worse than the local pair, which the scan holds
+    assert max(worth.modal.defl_front, worth.modal.defl_rear) <= budget * (1.0 + 1e-12)
+    assert rs.floor_rms(worth.modal) <= rs.floor_rms(local)
+    assert worth.worth == rs.floor_rms(worth.blind) / rs.floor_rms(worth.bound) > 1.0
+    with pytest.raises(ValueError, match=r"budget = 0\.001 m is below the local skyhook's own larger end deflection; "
+                                         r"valid: budget >= 0\.008521"):
+        rs.preview_worth(rs.MK3_COACH, TRACK, 1e-3)
+    with pytest.raises(TypeError, match=r"preview = 'no' is a str; valid: True or False"):
+        rs.coach_bound(rs.MK3_COACH, TRACK, budget, preview="no")

@@ -17,6 +17,7 @@ from .preview import (PREVIEW_MULTIPLIERS, PREVIEW_SIGNALS, TAP_SPACING, CoachBo
                       preview_design, sampled_preview_cost)
 from .robustness import (Crossover, Margins, ParameterErrors, RecoverySweep, crossovers, loop_at_actuator,
                          loop_response, margins, parameter_errors, recovery_sweep)
+from .worth import MODAL_PITCH_RATIOS, PreviewWorth, floor_rms, preview_worth
 
 __all__ = [
     "STATE_SIGNALS", "StateFeedback", "Bound", "h2_bound", "least_deflection", "gradient_bound", "gradient_settled",
@@ -27,5 +28,5 @@ __all__ = [
     "noise_sweep", "MEASURES", "RECOVERY_MAX", "Margins", "loop_at_actuator", "margins", "Crossover", "loop_response",
     "crossovers", "ParameterErrors", "parameter_errors", "RecoverySweep", "recovery_sweep", "PREVIEW_SIGNALS",
     "PREVIEW_MULTIPLIERS", "TAP_SPACING", "PreviewFeedback", "CoachBound", "coach_bound", "preview_design",
-    "sampled_preview_cost",
+    "sampled_preview_cost", "MODAL_PITCH_RATIOS", "PreviewWorth", "floor_rms", "preview_worth",
 ]
