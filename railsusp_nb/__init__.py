@@ -50,7 +50,7 @@ from .core.design import (CoachRideQuality, DesignPoint, ModalGainSearch, RideQu
 from .core.random import (SimulatedRms, output_psd, pade_lesson, rms_from_psd, rms_from_simulation, stationary_rms,
                           track_relative, track_response)
 from .core.systems import (ROLES, LinearModel, Mode, NotStableError, Response, delay_step, feedback, frequency_response,
-                           interconnect, mode_shape, modes, series, simulate)
+                           interconnect, mode_shape, modes, series, simulate, wheelset_delays)
 from .core.units import G_STANDARD
 from .core.vehicle import (MANCHESTER_BENCHMARK, MK3, MK3_COACH, CoachParams, GradientTransition, RandomTrack,
                            VehicleParams, coach, geometric_filters, gradient_velocity, one_mass, quarter_car,
@@ -180,6 +180,7 @@ __all__ = [
     "weighted_system",
     "weighting_filter",
     "weighting_gain",
+    "wheelset_delays",
     "with_sensor_noise",
     "worst_end",
     "write_recording",

@@ -1841,16 +1841,13 @@ accept("comfort_report", "all-zero recording", lambda: CR(RC(0.0, 200.0, {"z": n
 # ------------------------------------------------------------------------- 10. optimal control, fronts
 H2 = rs.h2_bound
 accept("h2_bound", "defl_rms=8.288e-3 (docstring)", lambda: H2(MK3, TRACK, 8.288e-3))
+#: budgets no bound takes, beside each bound's own edge cases
+BAD_BUDGETS = (("0", 0.0), ("-8e-3", -8e-3), ("NaN", NAN), ("inf", INF), ("'8e-3'", "8e-3"), ("None", None))
 for _label, _v in (
     ("0.1 (slack: the passive car meets it)", 0.1),
     ("1e-6 (tight, force unbounded)", 1e-6),
     ("8.288 (mm typed as m)", 8.288),
-    ("0", 0.0),
-    ("-8e-3", -8e-3),
-    ("NaN", NAN),
-    ("inf", INF),
-    ("'8e-3'", "8e-3"),
-    ("None", None),
+    *BAD_BUDGETS,
 ):
     refuse("h2_bound", f"defl_rms={_label}", (lambda v=_v: H2(MK3, TRACK, v)), "defl_rms", _v)
 _H2_FREE = None
@@ -2042,6 +2039,46 @@ refuse(
     ("skyhook", "c_sky"),
 )
 refuse("headline", "params=CoachParams", lambda: HL(COACH, TRACK), "params")
+
+# -------------------------------------------------------------------- 10b. the coach's bound with preview
+CB = rs.coach_bound
+_CB_DEFL = 12.598e-3          # the passive MK III coach's larger end deflection at the default track's speed
+accept("coach_bound", "defl_rms=12.6 mm (the passive coach's)", lambda: CB(COACH, TRACK, _CB_DEFL))
+accept("coach_bound", "preview=False", lambda: CB(COACH, TRACK, _CB_DEFL, preview=False))
+accept("coach_bound", "force_rms=1e9 N (cannot bind)", lambda: CB(COACH, TRACK, _CB_DEFL, force_rms=1e9))
+for _label, _v in (*BAD_BUDGETS, ("12.6 (mm typed as m)", 12.6), ("1e-7 (tighter than any design)", 1e-7)):
+    refuse("coach_bound", f"defl_rms={_label}", (lambda v=_v: CB(COACH, TRACK, v)), "defl_rms", _v)
+for _label, _v in (("0", 0.0), ("-1", -1.0), ("NaN", NAN), ("'3e3'", "3e3")):
+    refuse("coach_bound", f"force_rms={_label}", (lambda v=_v: CB(COACH, TRACK, _CB_DEFL, force_rms=v)), "force_rms",
+           _v)
+# the passive coach meets the budget with no force, so a 1 N budget is feasible: nearly the passive ride
+accept("coach_bound", "force_rms=1 N (nearly passive)", lambda: CB(COACH, TRACK, _CB_DEFL, force_rms=1.0),
+       verify=lambda b: None if max(b.force_front, b.force_rear) <= 1.0 * (1 + 1e-9) else "force budget not met")
+for _label, _v in (("'no'", "no"), ("0", 0), ("None", None)):
+    refuse("coach_bound", f"preview={_label}", (lambda v=_v: CB(COACH, TRACK, _CB_DEFL, preview=v)), "preview", _v)
+refuse("coach_bound", "params=quarter car", lambda: CB(MK3, TRACK, _CB_DEFL), "params")
+refuse("coach_bound", "track=31.0", lambda: CB(COACH, 31.0, _CB_DEFL), "track")
+_SPC = rs.sampled_preview_cost
+_SPC_M = {"q_front": 1.0, "q_rear": 1.0}
+accept("sampled_preview_cost", "step 6.45 ms (whole delays)", lambda: _SPC(COACH, TRACK, _SPC_M, 0.2 / TRACK.speed))
+for _label, _v in (("1 ms (not a divisor)", 1e-3), ("0", 0.0), ("NaN", NAN), ("0.1 s (too coarse)", 0.1)):
+    refuse("sampled_preview_cost", f"step={_label}", (lambda v=_v: _SPC(COACH, TRACK, _SPC_M, v)), "step", _v)
+for _label, _v in (("{'q_front': 1} (rear end free)", {"q_front": 1.0}), ("{'q': 1} (unknown key)", {"q": 1.0}),
+                   ("{'q_front': -1, 'q_rear': 1}", {"q_front": -1.0, "q_rear": 1.0}), ("[1, 1]", [1.0, 1.0])):
+    refuse("preview_design", f"multipliers={_label}", (lambda v=_v: rs.preview_design(COACH, TRACK, v)),
+           ("multipliers", "q_rear", "q_front"))
+PW = rs.preview_worth
+accept("preview_worth", "budget 12.6 mm", lambda: PW(COACH, TRACK, _CB_DEFL))
+for _label, _v in (("1 mm (below the local skyhook's)", 1e-3), ("0", 0.0), ("NaN", NAN), ("None", None)):
+    refuse("preview_worth", f"budget={_label}", (lambda v=_v: PW(COACH, TRACK, v)), "budget", _v)
+refuse("preview_worth", "params=quarter car", lambda: PW(MK3, TRACK, _CB_DEFL), "params")
+accept("floor_rms", "a CoachBound", lambda: rs.floor_rms(CB(COACH, TRACK, _CB_DEFL)))
+refuse("floor_rms", "a quarter car's RideQuality", lambda: rs.floor_rms(rs.ride_quality(MK3, None, TRACK)), "ride")
+refuse("floor_rms", "None", lambda: rs.floor_rms(None), "ride")
+accept("wheelset_delays", "MK III coach at 31 m/s", lambda: rs.wheelset_delays(SV, 31.0))
+for _label, _v in (("0", 0.0), ("NaN", NAN), ("'31'", "31"), ("200 (above 150)", 200.0)):
+    refuse("wheelset_delays", f"speed={_label}", (lambda v=_v: rs.wheelset_delays(SV, v)), "speed", _v)
+refuse("wheelset_delays", "system=quarter car params", lambda: rs.wheelset_delays(MK3, 31.0), "system")
 
 # ------------------------------------------------------------------------------- 11. estimation (LQG)
 accept("LQG", "q=1e6 then close_loop + ride_quality", lambda: rs.ride_quality(MK3, rs.LQG(MK3, TRACK, 1e6), TRACK))

@@ -21,9 +21,9 @@ def _budget(track):
     return max(ride.defl_front, ride.defl_rear)
 
 
-def test_10_1_the_bogie_wheelbase_zero():
-    check_verdicts("10.1", ch10.FAST.speed / (2.0 * COACH.a))          # the half-period slip: V/(2a), not V/(4a)
-    f = EXERCISES["10.1"].expected()
+def test_10_3_the_bogie_wheelbase_zero():
+    check_verdicts("10.3", ch10.FAST.speed / (2.0 * COACH.a))          # the half-period slip: V/(2a), not V/(4a)
+    f = EXERCISES["10.3"].expected()
     # the passive floor from the coach's halves written here, H = Σ c_i e^{−j2πfτ_i}: at the zero the two wheelsets
     # of each bogie cancel exactly, so |H| is round-off (1e-12 of its size a tenth of a hertz away is generous)
     terms = ref.coach_floor(COACH, ch10.FAST.speed, "front")
@@ -40,8 +40,8 @@ def test_10_1_the_bogie_wheelbase_zero():
     assert at < 1e-9 * near
 
 
-def test_10_2_the_worth_of_preview():
-    check_verdicts("10.2", 1.0 / EXERCISES["10.2"].expected())          # the ratio upside down
+def test_10_1_the_worth_of_preview():
+    check_verdicts("10.1", 1.0 / EXERCISES["10.1"].expected())          # the ratio upside down
     budget = _budget(ch10.FAST)
     bound = rs.coach_bound(COACH, ch10.FAST, budget)
     blind = rs.coach_bound(COACH, ch10.FAST, budget, preview=False)
@@ -49,15 +49,15 @@ def test_10_2_the_worth_of_preview():
     # its excess: |Δ ms| <= excess × Lagrangian, ~1e-7 relative here; the blind design's exact): 1e-5 is ample
     exact = rs.floor_rms(rs.ride_quality(COACH, blind.controller, ch10.FAST)) / rs.floor_rms(
         rs.ride_quality(COACH, bound.controller, ch10.FAST))
-    assert EXERCISES["10.2"].expected() == pytest.approx(exact, rel=1e-5)
+    assert EXERCISES["10.1"].expected() == pytest.approx(exact, rel=1e-5)
     assert exact > 1.0
 
 
-def test_10_3_the_modal_design():
-    check_verdicts("10.3", 1.0)                          # the local pair itself
+def test_10_2_the_modal_design():
+    check_verdicts("10.2", 1.0)                          # the local pair itself
     # the grid the question names is the one the expected answer scans
     low, high = -4, 12
-    assert f"k = −{-low} … {high}" in EXERCISES["10.3"].question
+    assert f"k = −{-low} … {high}" in EXERCISES["10.2"].question
     assert rs.core.bound.MODAL_PITCH_RATIOS == tuple(2.0 ** (k / 2) for k in range(low, high + 1))
     budget = _budget(ch10.SLOW)
     found = {}
@@ -70,7 +70,7 @@ def test_10_3_the_modal_design():
         if max(ride.defl_front, ride.defl_rear) <= budget:
             found[2.0 ** (k / 2)] = rs.floor_rms(ride)
     best = min(found, key=found.get)
-    assert EXERCISES["10.3"].expected() == pytest.approx(best, rel=1e-12)
+    assert EXERCISES["10.2"].expected() == pytest.approx(best, rel=1e-12)
     # not a tie: the runner-up is at least 1 % worse, far beyond the evaluations' round-off
     assert sorted(found.values())[1] > 1.01 * found[best]
-    assert grade("10.3", best).right
+    assert grade("10.2", best).right

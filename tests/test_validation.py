@@ -479,6 +479,12 @@ CASES = {
     "coach_bound": [(lambda: rs.coach_bound(rs.MK3_COACH, TRACK, 0.0), ValueError, "defl_rms"),
                     (lambda: rs.coach_bound(rs.MK3_COACH, TRACK, 0.01, force_rms="1 kN"), TypeError, "force_rms"),
                     (lambda: rs.coach_bound(rs.MK3, TRACK, 0.01), TypeError, "params")],
+    "preview_worth": [(lambda: rs.preview_worth(rs.MK3_COACH, TRACK, 1e-3), ValueError, "budget"),
+                      (lambda: rs.preview_worth(rs.MK3, TRACK, 0.01), TypeError, "params")],
+    "floor_rms": [(lambda: rs.floor_rms(rs.ride_quality(rs.MK3, None, TRACK)), TypeError, "ride"),
+                  (lambda: rs.floor_rms("x"), TypeError, "ride")],
+    "wheelset_delays": [(lambda: rs.wheelset_delays(COACH, -1.0), ValueError, "speed"),
+                        (lambda: rs.wheelset_delays("x", 31.0), TypeError, "system")],
     "preview_design": [(lambda: rs.preview_design(rs.MK3_COACH, TRACK, {"q_front": -1.0, "q_rear": 1.0}), ValueError,
                         "q_front"),
                        (lambda: rs.preview_design(rs.MK3_COACH, TRACK, {"q": 1.0}), TypeError, "multipliers")],
@@ -604,7 +610,7 @@ NOT_ENTRY_POINTS = {
     "CoachRideQuality", "ComfortReport", "ComfortSeries", "Controller", "GainErrorTable", "MeanComfort", "Mode",
     "NotStableError", "RideQuality", "SimulatedRms", "Weighting",
     "Drift", "GainOptimum", "GradientResult", "OpenLoopRide", "OperatingPoint", "PaperRow", "StepResult",
-    "TrendCheck", "Bound", "CoachBound", "BoundFront", "Headline", "Margins", "Crossover", "NoiseSweep", "SkyhookFront",
+    "TrendCheck", "Bound", "CoachBound", "PreviewWorth", "BoundFront", "Headline", "Margins", "Crossover", "NoiseSweep", "SkyhookFront",
     "WorstEnd",
 }
 

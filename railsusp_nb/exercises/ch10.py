@@ -28,17 +28,7 @@ def _modal_ratio() -> float:
 
 
 register(Exercise(
-    key="10.1", question="The lowest frequency [Hz] at which the floor of the Manchester coach at 55 m/s does not "
-                         "respond to the track at all under any design without memory of the track — from its bogie's "
-                         "wheelbase 2a — to 3 significant figures",
-    expected=lambda: FAST.speed / (4.0 * MANCHESTER_BENCHMARK.a), unit="Hz", rtol=0.005,
-    kind="derive",
-    hint="A bogie's two wheelsets meet the same track 2a/V apart and the secondary acts at the bogie's centre, so the "
-         "body sees their sum, 1 + e^{−jω 2a/V}: find its first zero. The semi-wheelbase is "
-         "`rs.MANCHESTER_BENCHMARK.a` [m]."))
-
-register(Exercise(
-    key="10.2", question="How many times lower the bound's floor r.m.s. is than the LQ design's without memory, for "
+    key="10.1", question="How many times lower the bound's floor r.m.s. is than the LQ design's without memory, for "
                          "the Manchester coach at 55 m/s at the local skyhook's (30 kN·s/m) larger end deflection, to "
                          "3 significant figures",
     expected=_worth, rtol=0.005,
@@ -48,7 +38,7 @@ register(Exercise(
          "`rs.floor_rms` of the two."))
 
 register(Exercise(
-    key="10.3", question="The pitch ratio c_pitch/(c_bounce l²), among 2^(k/2) for k = −4 … 12, of the modal skyhook "
+    key="10.2", question="The pitch ratio c_pitch/(c_bounce l²), among 2^(k/2) for k = −4 … 12, of the modal skyhook "
                          "with c_bounce = 30 kN·s/m (f_c = 0.1 Hz) whose floor r.m.s. is least with both ends' r.m.s. "
                          "deflection within the local skyhook's larger end deflection, Manchester coach at 31 m/s, to "
                          "3 significant figures",
@@ -57,3 +47,13 @@ register(Exercise(
     hint="For each ratio r, `rs.ride_quality(rs.MANCHESTER_BENCHMARK, rs.ModalSkyhook(30e3, r * 30e3 * "
          "rs.MANCHESTER_BENCHMARK.l ** 2), SLOW)`; skip a design that raises `rs.NotStableError`, keep those whose "
          "`defl_front` and `defl_rear` are within the budget and pick the least `rs.floor_rms`."))
+
+register(Exercise(
+    key="10.3", question="The lowest frequency [Hz] at which the floor of the Manchester coach at 55 m/s does not "
+                         "respond to the track at all under any design without memory of the track — from its bogie's "
+                         "wheelbase 2a — to 3 significant figures",
+    expected=lambda: FAST.speed / (4.0 * MANCHESTER_BENCHMARK.a), unit="Hz", rtol=0.005,
+    kind="derive",
+    hint="A bogie's two wheelsets meet the same track 2a/V apart and the secondary acts at the bogie's centre, so the "
+         "body sees their sum, 1 + e^{−jω 2a/V}: find its first zero. The semi-wheelbase is "
+         "`rs.MANCHESTER_BENCHMARK.a` [m]."))

@@ -75,6 +75,15 @@ REFERENCES = MappingProxyType({
                    "3rd ed. Longman, Harlow.",
     "orvnas2011": "Orvnäs, A. (2011). *On active secondary suspension in rail vehicles to improve ride comfort*. "
                   "PhD thesis, KTH Royal Institute of Technology, Stockholm.",
+    "tomizuka1976": "Tomizuka, M. (1976). Optimum linear preview control with application to vehicle suspension — "
+                    "revisited. *Journal of Dynamic Systems, Measurement, and Control* 98(3), 309–315.",
+    "roh_park1999": "Roh, H.-S. and Park, Y. (1999). Stochastic optimal preview control of an active vehicle "
+                    "suspension. *Journal of Sound and Vibration* 220(2), 313–330.",
+    "vanassche1999": "Van Assche, V., Dambrine, M., Lafay, J.-F. and Richard, J.-P. (1999). Some problems arising in "
+                     "the implementation of distributed-delay control laws. *Proceedings of the 38th IEEE Conference "
+                     "on Decision and Control*, Phoenix.",
+    "richard2003": "Richard, J.-P. (2003). Time-delay systems: an overview of some recent advances and open problems. "
+                   "*Automatica* 39(10), 1667–1694.",
 })
 
 

@@ -224,8 +224,8 @@ def _design(plant: _Plant, lam: np.ndarray, intensity: float, preview: bool = Tr
         return _Design(lam=lam, preview=False, P=P, K=K, R=R, S=S, A_c=A_c, kappa=tuple(kappa), kbar=tuple(kbar),
                        J=float(w @ mean_squares), J0=J0, mean_squares=mean_squares)
     energies = _energies(plant, K, R, S, X, A_c, kappa, kbar)
-    return _Design(lam=lam, preview=True, P=P, K=K, R=R, S=S, A_c=A_c, kappa=tuple(kappa), kbar=tuple(kbar), J=float(intensity * c),
-                   J0=J0, mean_squares=intensity * energies)
+    return _Design(lam=lam, preview=True, P=P, K=K, R=R, S=S, A_c=A_c, kappa=tuple(kappa), kbar=tuple(kbar),
+                   J=float(intensity * c), J0=J0, mean_squares=intensity * energies)
 
 
 def _energies(plant: _Plant, K: np.ndarray, R: np.ndarray, S: np.ndarray, X: np.ndarray, A_c: np.ndarray,
@@ -370,8 +370,8 @@ class CoachBound(CoachRideQuality):
     (``"defl_front"``, ``"defl_rear"``, ``"force_front"``, ``"force_rear"``; held with equality to 1e−11 in log mean
     square); ``preview`` says whether the law uses the stored track (``coach_bound(..., preview=False)`` is the
     reference without it); ``lagrangian`` [(m/s²)²] is the Lagrangian at the multipliers, the cost the second method
-    checks; ``controller`` is the realisable law (:class:`PreviewFeedback`) and ``controller_excess`` the relative amount by
-    which its Lagrangian exceeds ``lagrangian`` (exact: module docstring); ``poles`` the eigenvalues of A − B K."""
+    checks; ``controller`` is the realisable law (:class:`PreviewFeedback`) and ``controller_excess`` the relative amount
+    by which its Lagrangian exceeds ``lagrangian`` (exact: module docstring); ``poles`` the eigenvalues of A − B K."""
 
     acc: float
     multipliers: dict[str, float]
@@ -445,7 +445,8 @@ def _arguments(params: object, track: object) -> None:
 def _multipliers(value: object) -> np.ndarray:
     __tracebackhide__ = True
     if not isinstance(value, dict) or set(value) - set(PREVIEW_MULTIPLIERS):
-        raise TypeError(f"multipliers = {value!r:.80} is not a dict with keys among {PREVIEW_MULTIPLIERS}")
+        raise TypeError(f"multipliers = {value!r:.80} is not a dict with keys among {PREVIEW_MULTIPLIERS}; valid: a "
+                        "dict such as {'q_front': 1.0, 'q_rear': 1.0}")
     lam = np.array([_checks.non_negative(f"multipliers[{k!r}]", value.get(k, 0.0),
                                          "s^-4" if k.startswith("q") else "(m/s^2)^2/N^2")
                     for k in PREVIEW_MULTIPLIERS])
@@ -467,8 +468,8 @@ def preview_design(params: CoachParams, track: RandomTrack, multipliers: dict[st
     _arguments(params, track)
     lam = _multipliers(multipliers)
     plant = _plant(params, track.speed)
-    return _result(plant, _design(plant, lam, track.intensity, _checks.instance("preview", preview, bool, "True or False")), params,
-                   track.intensity, ())
+    preview = _checks.instance("preview", preview, bool, "True or False")
+    return _result(plant, _design(plant, lam, track.intensity, preview), params, track.intensity, ())
 
 
 _BUDGET_NAMES = ("defl_front", "defl_rear", "force_front", "force_rear")
@@ -584,10 +585,10 @@ def coach_bound(params: CoachParams, track: RandomTrack, defl_rms: float, force_
     the bound is what such a design leaves of the wheelbase's worth.
 
     ``defl_rms`` must lie between the larger end deflections of the bound at equal multipliers q = 1e8 and 1e−4 s⁻⁴
-    (where the Riccati solution is reliable; with preview, for MK III at 31 m/s on the default track 9.5 µm to 37 mm). A budget
-    that cannot bind — a force budget above the design's force without it, one end's deflection budget looser than
-    its force budget allows — gives the design without it (:attr:`CoachBound.active` names those that bind). The
-    multipliers are found by Newton's method on the binding budgets. Raises ``TypeError``/``ValueError`` naming a
+    (where the Riccati solution is reliable; with preview, for MK III at 31 m/s on the default track 9.5 µm to 37 mm).
+    A budget that cannot bind — a force budget above the design's force without it, one end's deflection budget
+    looser than its force budget allows — gives the design without it (:attr:`CoachBound.active` names those that
+    bind). The multipliers are found by Newton's method on the binding budgets. Raises ``TypeError``/``ValueError`` naming a
     bad argument, its value and the valid range, ``ValueError`` if no design meets the budgets together.
 
     >>> import railsusp_nb as rs

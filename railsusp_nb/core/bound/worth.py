@@ -17,6 +17,7 @@ from .. import _checks
 from ..control import ModalSkyhook, Skyhook
 from ..design import CoachRideQuality, ride_quality
 from ..systems import NotStableError
+from ..threads import single_threaded
 from ..vehicle import CoachParams, RandomTrack
 from .preview import CoachBound, coach_bound
 
@@ -29,7 +30,11 @@ MODAL_PITCH_RATIOS = tuple(2.0 ** (k / 2) for k in range(-4, 13))
 
 
 def floor_rms(ride: CoachRideQuality) -> float:
-    """The bound's objective as an r.m.s. [m/s²]: √((E[z̈_front²] + E[z̈_rear²])/2), the r.m.s. of the two ends' floors."""
+    """The bound's objective as an r.m.s. [m/s²]: √((E[z̈_front²] + E[z̈_rear²])/2), over the two ends' floors of
+    ``ride`` (a :class:`railsusp_nb.CoachRideQuality`, or a :class:`railsusp_nb.CoachBound`)."""
+    __tracebackhide__ = True
+    _checks.instance("ride", ride, CoachRideQuality, "a CoachRideQuality, e.g. railsusp_nb.ride_quality(railsusp_nb."
+                     "MK3_COACH, None, railsusp_nb.RandomTrack())")
     return math.sqrt(0.5 * (ride.acc_front ** 2 + ride.acc_rear ** 2))
 
 
@@ -79,6 +84,7 @@ def _modal(params: CoachParams, track: RandomTrack, budget: float, c_sky: float,
     return best
 
 
+@single_threaded
 def preview_worth(params: CoachParams, track: RandomTrack, budget: float, *, c_sky: float = 30e3,
                   fc: float | None = 0.1, zeta: float = 0.7) -> PreviewWorth:
     """The designs of the module docstring for the coach ``params`` on ``track`` at ``budget`` [m]; the skyhooks'
