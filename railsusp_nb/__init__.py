@@ -19,7 +19,7 @@ below it (import-linter contracts in pyproject.toml, checked by a test):
   - :mod:`~railsusp_nb.core.control` and :mod:`~railsusp_nb.core.comfort` — controllers, closing the loop and the one
     refusal of an unstable loop; comfort weightings, sampled signals, Sperling's index, recordings, recorded comfort;
   - :mod:`~railsusp_nb.core.design` — ride quality of a design point (quarter car and coach), maps, the
-    trade-off and the best gain (a coach's by its worst end), stability limit;
+    trade-off and the best gain (a coach's by its worst end; the preview law's by its budget), stability limit;
   - :mod:`~railsusp_nb.core.bound` — the H2 bound, its fronts, LQG, robustness, the coach's bound with wheelbase
     preview;
 
@@ -42,10 +42,11 @@ from .core.comfort import (EXAMPLE_RIDE, WEIGHTINGS, ComfortReport, ComfortSerie
                            mean_comfort, read_recording, recording_from_response, sperling_gain, sperling_index,
                            sperling_index_from_psd, sperling_index_sampled, weight_signal, weighted_rms,
                            weighted_system, weighting_filter, weighting_gain, write_recording)
-from .core.control import Controller, ModalSkyhook, Skyhook, close_loop
-from .core.design import (CoachRideQuality, DesignPoint, ModalGainSearch, RideQuality, SweepResult, WorstEnd, best_gain,
-                          design_point, gradient_entry, gradient_peak, join_cutoffs, least_cost, modal_gain_search,
-                          pareto_front, ride_quality, stability_limit, sweep, sweep_points, worst_end)
+from .core.control import Controller, ModalSkyhook, PreviewSkyhook, Skyhook, close_loop
+from .core.design import (CoachRideQuality, DesignPoint, ModalGainSearch, PreviewGain, RideQuality, SweepResult,
+                          WorstEnd, best_gain, design_point, gradient_entry, gradient_peak, join_cutoffs, least_cost,
+                          modal_gain_search, pareto_front, preview_gain, ride_quality, stability_limit, sweep,
+                          sweep_points, worst_end)
 from .core.random import (SimulatedRms, output_psd, pade_lesson, rms_from_psd, rms_from_simulation, stationary_rms,
                           track_relative, track_response)
 from .core.systems import (ROLES, LinearModel, Mode, NotStableError, Response, delay_step, feedback, frequency_response,
@@ -86,6 +87,8 @@ __all__ = [
     "NotStableError",
     "ParameterErrors",
     "PreviewFeedback",
+    "PreviewGain",
+    "PreviewSkyhook",
     "ROLES",
     "RandomTrack",
     "Recording",
@@ -144,6 +147,7 @@ __all__ = [
     "parameter_errors",
     "pareto_front",
     "preview_design",
+    "preview_gain",
     "quarter_car",
     "read_recording",
     "recording_from_response",

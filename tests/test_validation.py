@@ -422,6 +422,15 @@ CASES = {
         (lambda: rs.close_loop(PLANT, rs.ModalSkyhook(3e4, 1e6)), ValueError, "side view"),
         (lambda: rs.ModalSkyhook(3e4, 1e6).realisation(), ValueError, "bogie spacing"),
     ],
+    "PreviewSkyhook": [
+        (lambda: rs.PreviewSkyhook(3e4, 2.5), ValueError, "gain"),
+        (lambda: rs.PreviewSkyhook(3e4, "0.5"), TypeError, "gain"),
+        (lambda: rs.PreviewSkyhook(3e4, 0.5, fc=None), ValueError, "fc"),
+        (lambda: rs.PreviewSkyhook(3e4, 0.5, delay_error=-0.5), ValueError, "delay_error"),
+        (lambda: rs.PreviewSkyhook(3e4, 0.5).with_speed_error(1.0), ValueError, "speed_error"),
+        (lambda: rs.close_loop(PLANT, rs.PreviewSkyhook(3e4, 0.5)), ValueError, "coach"),
+        (lambda: rs.PreviewSkyhook(3e4, 0.5).realisation(), ValueError, "coach"),
+    ],
     "delay_step": [
         (lambda: rs.delay_step(COACH, 0.0, 1e-3), ValueError, "speed"),
         (lambda: rs.delay_step(COACH, 31.0, -1e-3), ValueError, "max_dt"),
@@ -479,6 +488,11 @@ CASES = {
     "coach_bound": [(lambda: rs.coach_bound(rs.MK3_COACH, TRACK, 0.0), ValueError, "defl_rms"),
                     (lambda: rs.coach_bound(rs.MK3_COACH, TRACK, 0.01, force_rms="1 kN"), TypeError, "force_rms"),
                     (lambda: rs.coach_bound(rs.MK3, TRACK, 0.01), TypeError, "params")],
+    "preview_gain": [(lambda: rs.preview_gain(rs.MK3_COACH, TRACK, defl_rms=0.0), ValueError, "defl_rms"),
+                     (lambda: rs.preview_gain(rs.MK3_COACH, TRACK, defl_rms=1e-4), ValueError, "defl_rms"),
+                     (lambda: rs.preview_gain(rs.MK3_COACH, TRACK, gradient_defl="5 cm"), TypeError,
+                      "gradient_defl"),
+                     (lambda: rs.preview_gain(rs.MK3, TRACK), TypeError, "params")],
     "preview_design": [(lambda: rs.preview_design(rs.MK3_COACH, TRACK, {"q_front": -1.0, "q_rear": 1.0}), ValueError,
                         "q_front"),
                        (lambda: rs.preview_design(rs.MK3_COACH, TRACK, {"q": 1.0}), TypeError, "multipliers")],
@@ -605,7 +619,7 @@ NOT_ENTRY_POINTS = {
     "NotStableError", "RideQuality", "SimulatedRms", "Weighting",
     "Drift", "GainOptimum", "GradientResult", "OpenLoopRide", "OperatingPoint", "PaperRow", "StepResult",
     "TrendCheck", "Bound", "CoachBound", "BoundFront", "Headline", "Margins", "Crossover", "NoiseSweep", "SkyhookFront",
-    "WorstEnd",
+    "WorstEnd", "PreviewGain",
 }
 
 
