@@ -44,6 +44,24 @@ def test_gain_zero_is_the_local_skyhook(name, speed):
 
 
 @pytest.mark.parametrize("name", COACHES)
+def test_the_feed_forward_adds_no_pole_to_the_loop(name):
+    coach = rs.coach(COACHES[name])
+    law = rs.PreviewSkyhook(30e3, 2.0, delay_error=0.1)
+    # open loop: the loop's matrix is block triangular, the local skyhook's loop beside the feed-forward's own block
+    block, local = law.realisation_for(coach), rs.Skyhook(30e3).realisation_for(coach)
+    own = [i for i, state in enumerate(block.states) if state not in local.states]
+    feed_forward = np.linalg.eigvals(block.A[np.ix_(own, own)])
+    expected = np.concatenate([np.linalg.eigvals(rs.close_loop(coach, rs.Skyhook(30e3)).A), feed_forward])
+    found = np.linalg.eigvals(rs.close_loop(coach, law).A)
+    assert found.size == expected.size
+    # eigenvalues of the whole and of its blocks, each to ~1e-12 of the largest (the rails' integrators, a multiple
+    # zero, to ~1e-8 of it); 1e-6 of the largest tells each pole from its neighbours
+    scale = np.abs(expected).max()
+    assert all(np.abs(found - pole).min() < 1e-6 * scale for pole in expected)
+    assert feed_forward.real.max() <= 0.0        # stable, bar the taps' rail integrators at 0
+
+
+@pytest.mark.parametrize("name", COACHES)
 @pytest.mark.parametrize("speed_error", [0.0, 0.05])
 def test_the_exact_evaluation_agrees_with_the_spectral_quadrature(choices, name, speed_error):
     track = rs.RandomTrack(2.5e-7, 31.0)

@@ -4,8 +4,9 @@ feed-forward of the track that the front bogie's axlebox accelerometers measured
 **The signal.** The wheelsets follow the rails, so an accelerometer on a front axlebox measures the rail's
 acceleration there and nothing of the coach's response: delayed by the bogie spacing over the speed, 2l/V, it is the
 rear wheelset's input. The feed-forward is therefore open loop: it adds a response to the track and cannot make the
-loop unstable, whatever its gain (the loop's poles are the local skyhook's). A signal from the bogie frame or the
-body, delayed ~0.5 s in a loop through the body, could.
+loop unstable, whatever its gain (the loop's poles are the local skyhook's and the feed-forward's own, its filters'
+and its predicted bogie's, all stable). A signal from the bogie frame or the body, delayed ~0.5 s in a loop through
+the body, could.
 
 **The estimate.** Each accelerometer's signal goes through the practical skyhook's integrator and second-order
 high-pass filter (:class:`railsusp_nb.Skyhook`, the same ``fc`` and ``zeta``), whose two states are a band-limited
@@ -59,7 +60,10 @@ class PreviewSkyhook:
 
     Valid ranges: ``c_sky``, ``fc``, ``zeta`` as :class:`railsusp_nb.Skyhook` (fc not None: the estimate needs its
     filter); 0 <= gain <= 2; ``delay_error`` within :data:`DELAY_ERRORS`. Closed with :func:`railsusp_nb.close_loop`
-    around a coach, :func:`railsusp_nb.coach`, whose wheelset positions and bogie equations it needs."""
+    around a coach, :func:`railsusp_nb.coach`, whose wheelset positions and bogie equations it needs. Every
+    stationary figure is exact at any delay error; a time simulation (:func:`railsusp_nb.simulate`,
+    :func:`railsusp_nb.gradient_entry`) needs a grid on which every delay is whole, so taps whose distances are whole
+    micrometres (a ``delay_error`` of 0.02, not 1/1.02 − 1)."""
 
     c_sky: float
     gain: float
