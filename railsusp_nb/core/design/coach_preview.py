@@ -13,8 +13,9 @@ the reported ride.
 
 **The gradient entry.** The feed-forward cancels the force of the rear bogie's predicted motion, and on a gradient the
 bogie climbs: the estimate's high-pass lets the climb through for a few seconds (a ramp at w_0 = gradient·V gives a
-height estimate of order w_0/ω_c, some 0.3 m at 1 %, 31 m/s and 0.1 Hz), and the rear end lags its bogie by g times
-that before the coach settles as under the local skyhook. The peak deflection entering the gradient
+height estimate of order w_0/ω_c, some 0.2 m at 1 %, 31 m/s and 0.1 Hz), and the rear end lags its bogie by g times
+that before the coach settles as under the local skyhook (at the criterion's gain for MK III at 31 m/s, a peak of
+160 mm against the local skyhook's 46 mm). The peak deflection entering the gradient
 (:func:`railsusp_nb.gradient_entry`) is therefore reported, and may be budgeted (``gradient_defl``): the deflection
 at every instant is affine in the gain too, so two exact simulations (g = 0 and 1) give its peak at every gain and
 the gains within that budget, again an interval. SI units throughout.
@@ -108,8 +109,8 @@ def preview_gain(params: CoachParams, track: RandomTrack, c_sky: float = 30e3, d
     secondary deflection <= ``defl_rms`` [m] (default ``None``: the local skyhook's larger end deflection) and, if
     ``gradient_defl`` [m] is given, each end's peak |deflection| entering ``transition`` at the track's speed at most
     that, exactly (module docstring). Returns a :class:`PreviewGain`. Raises ``TypeError``/``ValueError`` naming a bad
-    argument, ``ValueError`` if no gain in 0 to 2 meets the budgets (naming the least value of the budget that
-    excludes every gain), and :class:`railsusp_nb.NotStableError` if the local skyhook does not stabilise the coach.
+    argument, ``ValueError`` if no gain in 0 to 2 meets the budgets (naming the least budgets that some gain meets,
+    each alone), and :class:`railsusp_nb.NotStableError` if the local skyhook does not stabilise the coach.
 
     >>> import railsusp_nb as rs
     >>> choice = rs.preview_gain(rs.MK3_COACH, rs.RandomTrack(2.5e-7, 31.0))
