@@ -3,11 +3,11 @@
 ipywidgets swallows callback errors when notebooks run headless (nbval, the build), and tests/test_widgets.py calls
 the callbacks directly; only a browser shows that a slider moved with the keyboard or the mouse reaches the kernel,
 that the readout the person sees follows it, and where an error lands on the page. For each panel of notebooks 04,
-05, 07 and 08 this test builds a small notebook of what the panel needs — the chapter's cells tagged ``panel-setup``
-and its panel cell, tagged ``panel`` — in a temporary folder (the chapters themselves execute once per test run, under
-nbval), opens it in JupyterLab and runs it from the menu. Then, for **every slider**, it drives the slider to its
-maximum (End), its minimum (Home) and points between (a step up from the minimum with PageUp, and a click on the
-middle of the track),
+05, 07, 08 and 10 this test builds a small notebook of what the panel needs — the chapter's cells tagged
+``panel-setup`` and its panel cell, tagged ``panel`` — in a temporary folder (the chapters themselves execute once
+per test run, under nbval), opens it in JupyterLab and runs it from the menu. Then, for **every slider**, it drives
+the slider to its maximum (End), its minimum (Home) and points between (a step up from the minimum with PageUp, and a
+click on the middle of the track),
 and after each move asserts that
 
 * the slider prints its value to its step;
@@ -57,7 +57,9 @@ class Control:
     decimals: int | None = None          # a linear slider: decimals of its step; a log slider: 3 significant figures
 
     def shown(self, value: float) -> str:
-        return f"{value:.{self.decimals}f}" if self.decimals is not None else f"{value:#.3g}".rstrip(".")
+        # ipywidgets' readout is d3-format's, which writes a negative number with the minus sign U+2212
+        text = f"{value:.{self.decimals}f}" if self.decimals is not None else f"{value:#.3g}".rstrip(".")
+        return text.replace("-", "\u2212")
 
 
 C_SKY = Control("skyhook gain c_sky [kN·s/m]", "c_sky", decimals=1)
@@ -67,6 +69,8 @@ F_A = Control("actuator bandwidth f_a [Hz]", "f_a", log=True)
 SPEED = Control("speed V [m/s]", "speed", decimals=0)
 C_BOUNCE = Control("bounce gain c_bounce [kN·s/m]", "c_bounce", decimals=1)
 C_PITCH = Control("pitch gain c_pitch [MN·m·s/rad]", "c_pitch", decimals=2)
+GAIN = Control("preview gain g", "gain", decimals=2)
+DELAY_ERROR = Control("delay error e [%]", "delay_error", decimals=1)
 IDEAL = "ideal law (no filter)"
 TRACK = rs.RandomTrack(A_r=2.5e-7, speed=31.0)
 #: readout row -> (ride-quality attribute, decimals printed); a row is found by its start
@@ -91,6 +95,13 @@ def coach_ride(values: dict[str, float], ideal: bool, weighting: str | None):
     """The MK III coach's ride quality for the modal skyhook the coach sliders show (ζ 0.7, the chapter's), at the
     speed of its slider on the paper's roughness."""
     design = rs.ModalSkyhook(1e3 * values["c_bounce"], 1e6 * values["c_pitch"], fc=values["f_c"], zeta=0.7)
+    return rs.ride_quality(rs.MK3_COACH, design, rs.RandomTrack(TRACK.A_r, values["speed"]))
+
+
+def preview_ride(values: dict[str, float], ideal: bool, weighting: str | None):
+    """The MK III coach's ride quality under the preview law the preview sliders show (the local skyhook 30 kN·s/m,
+    f_c 0.1 Hz, ζ 0.7: the chapter's), at the speed of its slider on the paper's roughness."""
+    design = rs.PreviewSkyhook(30e3, values["gain"], delay_error=values["delay_error"] / 100.0)
     return rs.ride_quality(rs.MK3_COACH, design, rs.RandomTrack(TRACK.A_r, values["speed"]))
 
 
@@ -120,6 +131,8 @@ CASES = (
               weighting="Wb"),
     PanelCase("08_whole_coach.ipynb", (SPEED, C_BOUNCE, C_PITCH, F_C), toggle=False, passive_column=True,
               ride=coach_ride, rows=COACH_ROWS),
+    PanelCase("10_wheelbase_preview.ipynb", (SPEED, GAIN, DELAY_ERROR), toggle=False, passive_column=True,
+              ride=preview_ride, rows=COACH_ROWS),
 )
 
 

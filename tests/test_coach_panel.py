@@ -8,7 +8,7 @@ import pytest
 from ipywidgets import FloatLogSlider
 
 import railsusp_nb as rs
-from railsusp_nb.present.coach_widgets import CoachPanel, pitch_gain_slider, speed_slider
+from railsusp_nb.present.coach_widgets import CoachPanel, PreviewPanel, pitch_gain_slider, speed_slider
 
 TRACK = rs.RandomTrack(2.5e-7, 31.0)
 
@@ -115,3 +115,44 @@ def test_a_static_copy_is_a_panel_of_its_own():
         CoachPanel(c_pitch=-1.0)
     with pytest.raises(ValueError, match="track.speed"):
         CoachPanel(track=rs.RandomTrack(2.5e-7, 100.0))
+
+
+@pytest.fixture(scope="module")
+def preview():
+    return PreviewPanel(rs.MK3_COACH, TRACK, gain=0.75, horizon=10.0)
+
+
+def test_the_preview_panel_reads_out_the_law_its_sliders_show(preview):
+    for slider, value in ((preview.gain, 1.2), (preview.delay_error, -5.0), (preview.speed, 55.0)):
+        slider.value = value
+        assert preview.error is None
+        expected = rs.ride_quality(rs.MK3_COACH, rs.PreviewSkyhook(30e3, preview.gain.value,
+                                                                   delay_error=preview.delay_error.value / 100),
+                                   preview.current_track)
+        reference = rs.ride_quality(rs.MK3_COACH, rs.Skyhook(30e3), preview.current_track)
+        values = _numbers(preview.readout.value)
+        # the readout prints 3 decimals of %g: half its last digit
+        assert values[1::2][:3] == pytest.approx([expected.acc_centre_pct_g, expected.acc_front_pct_g,
+                                                  expected.acc_rear_pct_g], abs=5e-4)
+        assert values[0::2][:3] == pytest.approx([reference.acc_centre_pct_g, reference.acc_front_pct_g,
+                                                  reference.acc_rear_pct_g], abs=5e-4)
+
+
+def test_every_slider_of_the_preview_panel_works_at_both_ends(preview):
+    for slider in (preview.speed, preview.gain, preview.delay_error):
+        start = slider.value
+        for value in _ends(slider):
+            slider.value = value
+            assert preview.error is None, (slider.description, value, preview.error)   # open loop: always stable
+            expected = rs.ride_quality(rs.MK3_COACH, preview.controller, preview.current_track)
+            assert _numbers(preview.readout.value)[5] == pytest.approx(expected.acc_rear_pct_g, abs=5e-4)
+        slider.value = start
+
+
+def test_the_preview_panel_refuses_what_its_sliders_cannot_show():
+    with pytest.raises(ValueError, match="value_pct"):
+        PreviewPanel(delay_error_pct=20.0)
+    with pytest.raises(ValueError, match=r"value = 3\.0 is out of range"):
+        PreviewPanel(gain=3.0)
+    with pytest.raises(TypeError, match="params"):
+        PreviewPanel(params=rs.MK3)

@@ -7,6 +7,7 @@ import math
 
 import numpy as np
 import pytest
+from scipy import optimize
 
 import exercise_references as ref
 import railsusp_nb as rs
@@ -74,3 +75,27 @@ def test_10_2_the_modal_design():
     # not a tie: the runner-up is at least 1 % worse, far beyond the evaluations' round-off
     assert sorted(found.values())[1] > 1.01 * found[best]
     assert grade("10.2", best).right
+
+
+def test_10_4_the_preview_gain_by_search():
+    check_verdicts("10.4", 1.0)                          # full cancellation, beyond the budget
+    params, track = rs.MK3_COACH, ch10.FAST
+
+    def ride(g):
+        return rs.ride_quality(params, rs.PreviewSkyhook(30e3, g), track)
+
+    local = ride(0.0)
+    budget = max(local.defl_front, local.defl_rear)
+    # an independent route to the criterion's gain: no quadratics, a bounded search on the exact evaluations — the
+    # objective's minimiser, and the largest gain within each end's budget by root-finding (both to 1e-10 in g)
+    best = optimize.minimize_scalar(lambda g: 0.5 * (ride(g).acc_front ** 2 + ride(g).acc_rear ** 2),
+                                    bounds=(0.0, 2.0), method="bounded", options={"xatol": 1e-10}).x
+    edges = [optimize.brentq(lambda g, end=end: getattr(ride(g), f"defl_{end}") - budget, 1e-6, 2.0, xtol=1e-12)
+             for end in ("front", "rear") if getattr(ride(2.0), f"defl_{end}") > budget
+             and getattr(ride(1e-6), f"defl_{end}") < budget]
+    found = min([best, *edges])
+    # near a smooth minimum the objective's round-off (~1e-16 relative) leaves the minimiser known to about
+    # √1e-16 = 1e-8 in g whatever the search's xatol; the root of a deflection is known to ~1e-12: 1e-6 in g is
+    # generous and far inside 3 significant figures
+    assert EXERCISES["10.4"].expected() == pytest.approx(found, abs=1e-6)
+    assert grade("10.4", found).right

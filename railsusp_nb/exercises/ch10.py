@@ -4,8 +4,8 @@ from __future__ import annotations
 
 from ..core.bound import coach_bound, floor_rms, preview_worth
 from ..core.control import Skyhook
-from ..core.design import ride_quality
-from ..core.vehicle import MANCHESTER_BENCHMARK, RandomTrack
+from ..core.design import preview_gain, ride_quality
+from ..core.vehicle import MANCHESTER_BENCHMARK, MK3_COACH, RandomTrack
 from ._framework import Exercise, register
 
 SLOW, FAST = RandomTrack(2.5e-7, 31.0), RandomTrack(2.5e-7, 55.0)
@@ -57,3 +57,14 @@ register(Exercise(
     hint="A bogie's two wheelsets meet the same track 2a/V apart and the secondary acts at the bogie's centre, so the "
          "body sees their sum, 1 + e^{−jω 2a/V}: find its first zero. The semi-wheelbase is "
          "`rs.MANCHESTER_BENCHMARK.a` [m]."))
+
+register(Exercise(
+    key="10.4", question="The gain g of rs.PreviewSkyhook(30e3, g) of least floor r.m.s. with each end's r.m.s. "
+                         "deflection within the local skyhook's larger end deflection, MK III coach at 55 m/s, from "
+                         "three evaluations at g = 0, 1, 2, to 3 significant figures",
+    expected=lambda: preview_gain(MK3_COACH, FAST).law.gain, rtol=0.005,
+    kind="design",
+    hint="Every mean square is a + b g + c g²: with m0, m1, m2 its values at g = 0, 1, 2, c = (m0 − 2 m1 + m2)/2, "
+         "b = m1 − m0 − c, a = m0. The budget is `max(r.defl_front, r.defl_rear) ** 2` of `rs.ride_quality("
+         "rs.MK3_COACH, rs.PreviewSkyhook(30e3, 0.0), FAST)`; the objective is `0.5 * (r.acc_front ** 2 + "
+         "r.acc_rear ** 2)`: its minimum −b/(2c), unless a deflection's quadratic crosses the budget first."))

@@ -51,7 +51,7 @@ def plot_floor_responses(params: CoachParams, designs: Sequence[tuple[str, Contr
     """|z̈ / ż_t| of the floor above each bogie (one panel per end) for each design (``None``: passive) on
     ``params`` at ``track.speed``, per unit leading-rail velocity, every wheelset delayed exactly
     (:func:`railsusp_nb.track_response`)."""
-    f = np.geomspace(0.1, 20.0, 400) if f_hz is None else np.asarray(f_hz, dtype=float)
+    f = np.geomspace(0.1, 20.0, 240) if f_hz is None else np.asarray(f_hz, dtype=float)
     plant = coach(params)
     fig, axes = plt.subplots(2, 1, figsize=(8.0, 6.4), sharex=True, layout="constrained")
     for k, (label, controller) in enumerate(designs):
