@@ -196,6 +196,8 @@ def test_preview_worth_sets_the_designs_at_one_budget():
     # the modal design meets the budget and is no worse than the local pair, which the scan holds
     assert max(worth.modal.defl_front, worth.modal.defl_rear) <= budget * (1.0 + 1e-12)
     assert rs.floor_rms(worth.modal) <= rs.floor_rms(local)
+    # the modal design meets the budget, so the bound bounds it (by a factor of 4 here, far above round-off)
+    assert rs.floor_rms(worth.bound) < rs.floor_rms(worth.modal)
     assert worth.worth == rs.floor_rms(worth.blind) / rs.floor_rms(worth.bound) > 1.0
     with pytest.raises(ValueError, match=r"budget = 0\.001 m is below the local skyhook's own larger end deflection; "
                                          r"valid: budget >= 0\.008521"):
