@@ -36,6 +36,9 @@ _COURSES = (
      "the air spring, track irregularity, ride comfort standards (EN 12299, Sperling) and the whole coach"),
     ("Research methods (reproducing a published paper)", (1, 6),
      "what a paper prints against what follows from its model: a ledger of every claim"),
+    ("Optimal and preview control (graduate)", (3, 8, 9, 10),
+     "covariance analysis with delays, the H2 bound and LQG, and what a controller's memory of the disturbance is "
+     "worth: the preview LQ solution, its second method and a practical law"),
 )
 
 
