@@ -22,6 +22,9 @@ below it (import-linter contracts in pyproject.toml, checked by a test):
     trade-off and the best gain (a coach's by its worst end), stability limit;
   - :mod:`~railsusp_nb.core.bound` — the H2 bound, its fronts, LQG, robustness, the coach's bound with wheelbase
     preview;
+  - :mod:`~railsusp_nb.core.nonlinear` — semi-active dampers, force limits and bump stops: piecewise-linear loops
+    simulated exactly (switching instants on the exact solution, Filippov sliding) and their ride with confidence
+    intervals;
 
   beside them ``_checks`` (argument checks), ``threads`` (one BLAS thread while the package computes) and ``units``
   (the one table of display units). The public names are re-exported here;
@@ -46,6 +49,8 @@ from .core.control import Controller, ModalSkyhook, Skyhook, close_loop
 from .core.design import (CoachRideQuality, DesignPoint, ModalGainSearch, RideQuality, SweepResult, WorstEnd, best_gain,
                           design_point, gradient_entry, gradient_peak, join_cutoffs, least_cost, modal_gain_search,
                           pareto_front, ride_quality, stability_limit, sweep, sweep_points, worst_end)
+from .core.nonlinear import (Interval, Limits, NonlinearRide, NonlinearRun, SemiActiveSkyhook, Switch,
+                             nonlinear_ride_quality, nonlinear_run, simulate_nonlinear)
 from .core.random import (SimulatedRms, output_psd, pade_lesson, rms_from_psd, rms_from_simulation, stationary_rms,
                           track_relative, track_response)
 from .core.systems import (ROLES, LinearModel, Mode, NotStableError, Response, delay_step, feedback, frequency_response,
@@ -72,7 +77,9 @@ __all__ = [
     "GainErrorTable",
     "GradientTransition",
     "Headline",
+    "Interval",
     "LQG",
+    "Limits",
     "LinearModel",
     "MANCHESTER_BENCHMARK",
     "MK3",
@@ -83,6 +90,8 @@ __all__ = [
     "ModalSkyhook",
     "Mode",
     "NoiseSweep",
+    "NonlinearRide",
+    "NonlinearRun",
     "NotStableError",
     "ParameterErrors",
     "PreviewFeedback",
@@ -92,12 +101,14 @@ __all__ = [
     "RecoverySweep",
     "Response",
     "RideQuality",
+    "SemiActiveSkyhook",
     "SensorNoise",
     "SimulatedRms",
     "Skyhook",
     "SkyhookFront",
     "StateFeedback",
     "SweepResult",
+    "Switch",
     "VehicleParams",
     "WEIGHTINGS",
     "Weighting",
@@ -138,6 +149,8 @@ __all__ = [
     "noise_sweep",
     "noisy_ride_quality",
     "noisy_rms",
+    "nonlinear_ride_quality",
+    "nonlinear_run",
     "one_mass",
     "output_psd",
     "pade_lesson",
@@ -154,6 +167,7 @@ __all__ = [
     "sampled_preview_cost",
     "series",
     "simulate",
+    "simulate_nonlinear",
     "simulate_with_noise",
     "skyhook_front",
     "skyhook_fronts",

@@ -49,7 +49,7 @@ def test_a_room_importing_a_room_above_it_breaks_a_contract(tmp_path):
 # --- rooms and their faces ---------------------------------------------------------------------------------------
 
 PACKAGE = ROOT / "railsusp_nb"
-ROOMS = ("systems", "vehicle", "random", "control", "comfort", "design", "bound")
+ROOMS = ("systems", "vehicle", "random", "control", "comfort", "design", "bound", "nonlinear")
 
 
 def _imports(path: Path) -> list[tuple[int, str, list[str]]]:

@@ -1,0 +1,370 @@
+"""Exact simulation of a suspension with a semi-active damper, a force limit or a bump stop.
+
+The loop is linear inside each region (:mod:`railsusp_nb.core.nonlinear.regions`) with the track velocity held
+over each sample, as :func:`railsusp_nb.simulate` holds it; so every sample is the region's exact step
+``x[k+1] = Φ x[k] + Γ w[k]`` (one matrix exponential per region, the rails exact integrators as in ``simulate``),
+unless a boundary is crossed inside it. Runs of steps are taken in one region and proven free of crossings
+together; a step that is not is solved on its exact series, every crossing located on it
+(:mod:`railsusp_nb.core.nonlinear.switching`), the region changed there and the rest of the step run in the next.
+No fixed-step integration anywhere: without a crossing the result is ``simulate``'s to round-off.
+
+The digital law (``rate_hz``) evaluates the law at its own samples and holds the force until the next; the bump
+stop, being physical, still acts continuously.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .. import _checks
+from ..control import Controller
+from ..systems import Response, max_time_step, uniform_step
+from ..threads import single_threaded
+from ..vehicle import CoachParams, VehicleParams
+from .laws import Limits, SemiActiveSkyhook
+from .plant import OpenLoop, input_samples, open_loop
+from .regions import RUN, SLIDING, BumpStop, Clipped, Fixed, OnOff, Region, Saturated, region_data
+from .switching import earliest_crossing
+
+__all__ = ["Switch", "NonlinearRun", "nonlinear_run", "simulate_nonlinear"]
+
+#: region changes at one instant before the run is refused (a law that cannot decide where to go)
+_MAX_AT_ONCE = 16
+
+
+@dataclass(frozen=True)
+class Switch:
+    """A region change at ``t`` [s] at ``station`` (``""`` on the quarter car, ``"front"``/``"rear"``): its
+    ``part`` (``"law"`` or ``"bump"``) went from mode ``before`` to ``after`` (a bump stop's mode 0 is free travel,
+    ±1 contact beyond ±s; an on-off law's ``"sliding"`` is Filippov's sliding on ż_v = 0)."""
+
+    t: float
+    station: str
+    part: str
+    before: object
+    after: object
+
+
+@dataclass(frozen=True)
+class NonlinearRun:
+    """A run of :func:`nonlinear_run`: its ``response`` and every ``switches`` (in time order)."""
+
+    response: Response
+    switches: tuple[Switch, ...]
+
+
+def _laws(loop: OpenLoop, controller: object, limits: Limits, digital: bool) -> tuple[tuple, tuple, tuple]:
+    """The stations' laws as the regions see them, the laws a digital run evaluates, and the bump stops."""
+    __tracebackhide__ = True
+    S, width = len(loop.stations), loop.n + loop.Gw.shape[1]
+    zero = np.zeros(width)
+    if isinstance(controller, SemiActiveSkyhook):
+        if limits.force is not None:
+            raise ValueError(f"limits.force = {limits.force!r} applies to an active controller; a semi-active "
+                             "damper's force is bounded by its c_max |ż_v − ż_b| (valid: force=None with "
+                             "SemiActiveSkyhook)")
+        c_min, c_max, c_sky = (c / S for c in (controller.c_min, controller.c_max, controller.c_sky))
+        evaluated = []
+        for s in range(S):
+            sky, vrel = loop.law[s], loop.vrel[s]
+            if controller.passive:
+                evaluated.append(Fixed(-c_min * vrel))
+            elif controller.law == "clipped":
+                evaluated.append(Clipped((sky, -c_min * vrel, -c_max * vrel)))
+            else:
+                evaluated.append(OnOff(-sky / c_sky, vrel, c_min, c_max))
+    elif controller is None:
+        if limits.force is not None:
+            raise ValueError(f"limits.force = {limits.force!r} limits an actuator, and controller None has none; "
+                             "valid: force=None for the passive vehicle")
+        evaluated = [Fixed(zero) for _ in range(S)]
+    else:
+        evaluated = [Fixed(loop.law[s]) if limits.force is None else Saturated(loop.law[s], limits.force,
+                                                                                 loop.n + loop.constant) for s in range(S)]
+    if digital:
+        held = []
+        for s in range(S):
+            row = np.zeros(width)
+            row[loop.n + loop.held.start + s] = 1.0
+            held.append(Fixed(row))
+        laws = tuple(held)
+    else:
+        laws = tuple(evaluated)
+    if limits.stroke is None:
+        bumps = tuple(Fixed(zero) for _ in range(S))
+    else:
+        # a bump stop acts between the body point and the bogie the actuator joins, so its force enters through the
+        # actuator's column of B, and its stretch is the model's own deflection output of that station
+        bumps = tuple(BumpStop(loop.defl[s], limits.stroke, limits.bump_stiffness, loop.n + loop.constant) for s in range(S))
+    return laws, tuple(evaluated), bumps
+
+
+class _Run:
+    """One run's regions (built when first entered) and the crossing of a boundary."""
+
+    def __init__(self, loop: OpenLoop, laws: tuple, bumps: tuple, dt: float) -> None:
+        self.loop, self.laws, self.bumps, self.dt = loop, laws, bumps, dt
+        self.regions: dict[tuple, Region] = {}
+        self.ids: dict[tuple, int] = {}
+        self.switches: list[Switch] = []
+
+    def region(self, key: tuple) -> Region:
+        found = self.regions.get(key)
+        if found is None:
+            found = self.regions[key] = region_data(self.loop, self.laws, self.bumps, key, self.dt)
+            self.ids[key] = len(self.ids)
+        return found
+
+    def initial(self) -> Region:
+        return self.region(tuple((law.initial(), bump.initial()) for law, bump in zip(self.laws, self.bumps)))
+
+    def cross(self, region: Region, j: int, xi: np.ndarray, t: float) -> tuple[Region, list[int]]:
+        """The region after ``region``'s boundary ``j`` is crossed at the point ``xi`` = [x; w], time ``t`` [s],
+        and how many leading coefficients of each of its boundaries are known to vanish there."""
+        s, boundary = region.owners[j]
+        part = 0 if boundary.part == "law" else 1
+        law = self.laws[s]
+        before = region.key[s][part]
+        after = boundary.mode
+        modes = list(region.key)
+        station = list(modes[s])
+        station[part] = after
+        modes[s] = tuple(station)
+        new = self.region(tuple(modes))
+        if isinstance(law, OnOff) and part == 0 and SLIDING not in (before[0], after[0]) and after[0] != before[0]:
+            # the force jumps across ż_v = 0: go on only if the flow beyond moves away from the surface, else slide
+            # along it (both flows point into it: Filippov)
+            rate = float(law.velocity[:self.loop.n] @ (new.flow @ xi))
+            if rate * after[0] <= 0.0:
+                after = (SLIDING, after[1])
+                station[0] = after
+                modes[s] = tuple(station)
+                new = self.region(tuple(modes))
+        if isinstance(law, OnOff) and part == 0 and SLIDING in (before[0], after[0]):
+            # onto the surface the sliding force is strictly between the sides' (no boundary at 0); off it, the
+            # flow leaves tangent to ż_v = 0 (value and rate 0), towards the side its curvature says
+            back = (-after[0], after[1]) if after[0] != SLIDING else None
+            zero = [2 if (o == s and b.part == "law" and b.mode == back) else 0 for o, b in new.owners]
+        else:
+            zero = [1 if (o == s and b.part == boundary.part and b.mode == before) else 0 for o, b in new.owners]
+        self.switches.append(Switch(t, self.loop.stations[s], boundary.part, before, after))
+        return new, zero
+
+    def step(self, region: Region, x: np.ndarray, w: np.ndarray, t: float) -> tuple[np.ndarray, Region, Region]:
+        """One step of ``dt`` from ``x`` at time ``t`` with the inputs ``w``, every crossing on the exact series:
+        the end state, the region at the end and the region in force just after ``t``."""
+        dt, tau, at_start, same_instant = self.dt, 0.0, region, 0
+        zero = [0] * len(region.owners)
+        while True:
+            xi = np.concatenate([x, w])
+            rate = region.flow @ xi
+            end = region.phi @ x + region.gamma @ w if tau == 0.0 else _state(region, x, rate, dt - tau)
+            rows = _unclear(region, xi, end, w, rate, dt - tau, zero) if region.owners else []
+            hit = earliest_crossing(_series(region, xi, rate, rows), dt - tau, [zero[j] for j in rows]) if rows \
+                else None
+            if hit is None:
+                return end, region, at_start
+            when, j = hit[0], rows[hit[1]]
+            if when > 0.0:
+                x = _state(region, x, rate, when)
+                tau += when
+                same_instant = 0
+            else:
+                same_instant += 1
+                if same_instant > _MAX_AT_ONCE:
+                    raise RuntimeError(f"the law switched {same_instant} times at t = {t + tau:.9g} s without "
+                                       "moving: no region accepts the state there")
+            region, zero = self.cross(region, j, np.concatenate([x, w]), t + tau)
+            if tau == 0.0:
+                at_start = region
+
+
+def _unclear(region: Region, xi: np.ndarray, end: np.ndarray, w: np.ndarray, rate: np.ndarray, length: float,
+             zero: list[int]) -> list[int]:
+    """The boundaries that may vanish over the ``length`` [s] from ``xi`` to ``end`` (the state there): those
+    failing the chord test of :mod:`railsusp_nb.core.nonlinear.switching`, or, just crossed (0 at the start), whose
+    rate a₁ might fall to 0 on the way (not |a₁| > M·length)."""
+    bound = (np.abs(rate) @ region.curvature.T).tolist()
+    start = (region.bounds @ xi).tolist()
+    final = (region.bounds @ np.concatenate([end, w])).tolist()
+    chord = length * length / 8.0
+    slopes = (region.bound_series[:len(zero)] @ rate).tolist() if any(zero) else None
+    unclear = []
+    for j, known in enumerate(zero):
+        margin = bound[j] * chord
+        if known:
+            if known > 1 or not slopes[j] > bound[j] * length or not final[j] > margin:
+                unclear.append(j)
+        elif not (start[j] > margin and final[j] > margin):
+            unclear.append(j)
+    return unclear
+
+
+def _series(region: Region, xi: np.ndarray, rate: np.ndarray, rows: list[int] | None = None) -> list[list[float]]:
+    """The series in τ of the boundaries ``rows`` (all by default) from the point ``xi`` = [x; w] where x' =
+    ``rate``: each one's value, then the rows of the region's ``bound_series`` times the rate."""
+    J = len(region.owners)
+    terms = (region.bound_series @ rate).tolist()
+    values = (region.bounds @ xi).tolist()
+    return [[values[j]] + terms[j::J] for j in (range(J) if rows is None else rows)]
+
+
+def _state(region: Region, x: np.ndarray, rate: np.ndarray, tau: float) -> np.ndarray:
+    """The state ``tau`` [s] after ``x`` (derivative ``rate`` there) on the region's exact series."""
+    powers = tau ** np.arange(1, region.series.shape[0] + 1)
+    return x + powers @ (region.series @ rate)
+
+
+def _digital_period(rate_hz: float | None, dt: float) -> int:
+    __tracebackhide__ = True
+    if rate_hz is None:
+        return 0
+    rate = _checks.positive("rate_hz", rate_hz, "Hz")
+    samples = round(1.0 / (rate * dt))
+    if samples < 1 or abs(samples * rate * dt - 1.0) > 1e-9:
+        raise ValueError(f"rate_hz = {rate_hz!r} Hz is not the sample rate 1/dt = {1.0 / dt:.6g} Hz divided by a whole "
+                         f"number; valid: 1/(k dt) for k = 1, 2, … (e.g. {1.0 / dt:.6g} or {0.5 / dt:.6g} Hz)")
+    return samples
+
+
+def _checked(params: object, controller: object, t: object, zd_t: object, limits: object
+             ) -> tuple[np.ndarray, np.ndarray, float, Limits]:
+    __tracebackhide__ = True
+    _checks.instance("params", params, (VehicleParams, CoachParams), "a VehicleParams (e.g. railsusp_nb.MK3) or a "
+                     "CoachParams (e.g. railsusp_nb.MK3_COACH)")
+    if controller is not None and not isinstance(controller, SemiActiveSkyhook):
+        _checks.instance("controller", controller, Controller, "None (passive), a railsusp_nb.SemiActiveSkyhook or "
+                         "an active controller, e.g. railsusp_nb.Skyhook(30e3)")
+    limits = Limits() if limits is None else _checks.instance("limits", limits, Limits, "None or a "
+                                                              "railsusp_nb.Limits, e.g. Limits(force=5e3)")
+    dt = uniform_step(t)
+    t = np.asarray(t, dtype=float)
+    zd = _checks.array("zd_t", zd_t, unit="m/s")
+    if zd.shape != t.shape:
+        raise ValueError(f"zd_t must have the shape of t {t.shape}; got shape {zd.shape}")
+    return t, zd, dt, limits
+
+
+@single_threaded
+def nonlinear_run(params: VehicleParams | CoachParams, controller: SemiActiveSkyhook | Controller | None,
+                  t: np.ndarray, zd_t: np.ndarray, limits: Limits | None = None, rate_hz: float | None = None, *,
+                  speed: float | None = None) -> NonlinearRun:
+    """:func:`simulate_nonlinear` with every switch it made (:class:`NonlinearRun`)."""
+    __tracebackhide__ = True
+    t, zd, dt, limits = _checked(params, controller, t, zd_t, limits)
+    period = _digital_period(rate_hz, dt)
+    target = controller.estimator() if isinstance(controller, SemiActiveSkyhook) else controller
+    loop = open_loop(params, target, speed, dt)
+    limit = max_time_step(loop.model)
+    if dt > limit * (1 + 1e-9):
+        raise ValueError(f"dt = {dt:.6g} s is too coarse for this system; valid range: dt <= {limit:.6g} s (a tenth "
+                         "of the period of its fastest mode)")
+    laws, evaluated, bumps = _laws(loop, controller, limits, period > 0)
+    run = _Run(loop, laws, bumps, dt)
+    W = input_samples(loop, zd)
+    XW, keys = _march(run, W, evaluated, period, t)
+    return NonlinearRun(response=_response(run, t, XW, keys), switches=tuple(run.switches))
+
+
+def _march(run: _Run, W: np.ndarray, evaluated: tuple, period: int, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """[x; w] at every sample and the region in force just after each."""
+    loop, dt, N = run.loop, run.dt, W.shape[0]
+    n, nw = loop.n, W.shape[1]
+    held = np.arange(loop.held.start, loop.held.stop) + n
+    XW = np.zeros((N, n + nw))
+    XW[:, n:] = W
+    W = XW[:, n:]
+    keys = np.zeros(N, dtype=int)
+    x, region, start = _settle(run, run.initial(), XW[0, :n].copy(), W[0], t[0])
+    keys[0] = run.ids[start.key]
+    chord = dt * dt / 8.0
+    k = 0
+    while k < N - 1:
+        if period and k % period == 0:
+            xi = np.concatenate([x, W[k]])
+            XW[k:k + period, held] = [law.value(xi) for law in evaluated]
+        end = min(N - 1, k + RUN, (k // period + 1) * period if period else N)
+        steps = end - k
+        XW[k + 1:end + 1, :n] = (region.run_states[:steps * n] @ x
+                                 + region.run_inputs[:steps * n, :steps * nw] @ W[k:end].ravel()).reshape(steps, n)
+        first = steps
+        if region.owners:
+            starts = XW[k:end]
+            values = XW[k:end + 1] @ region.bounds.T
+            at_ends = values[1:] if region.steady else np.hstack([XW[k + 1:end + 1, :n], W[k:end]]) @ region.bounds.T
+            margin = (np.abs(starts @ region.flow.T) @ region.curvature.T) * chord
+            clear = ((values[:-1] > margin) & (at_ends > margin)).all(axis=1)
+            if not clear.all():
+                first = int(np.argmin(clear))
+        keys[k:k + first + 1] = run.ids[region.key]
+        k += first
+        x = XW[k, :n].copy()
+        if first == steps:
+            continue
+        x, region, start = run.step(region, x, W[k], t[k])
+        keys[k] = run.ids[start.key]
+        k += 1
+        XW[k, :n] = x
+    keys[N - 1] = run.ids[region.key]
+    return XW, keys
+
+
+def _settle(run: _Run, region: Region, x: np.ndarray, w: np.ndarray, t: float) -> tuple[np.ndarray, Region, Region]:
+    """The region the flow enters from ``x`` at ``t`` (at rest every boundary is 0 and the flow decides)."""
+    for _ in range(_MAX_AT_ONCE):
+        xi = np.concatenate([x, w])
+        if not region.owners:
+            break
+        hit = earliest_crossing(_series(region, xi, region.flow @ xi), 1e-9 * run.dt, [0] * len(region.owners))
+        if hit is None or hit[0] > 0.0:
+            break
+        region, _ = run.cross(region, hit[1], xi, t)
+    run.switches.clear()
+    return x, region, region
+
+
+def _response(run: _Run, t: np.ndarray, xi: np.ndarray, keys: np.ndarray) -> Response:
+    loop = run.loop
+    S = len(loop.stations)
+    Y = np.empty((len(loop.outputs), t.size))
+    law = np.empty((S, t.size))
+    total = np.empty((S, t.size))
+    by_id = {run.ids[key]: region for key, region in run.regions.items()}
+    for rid in np.unique(keys):
+        region = by_id[int(rid)]
+        at = keys == rid
+        Y[:, at] = region.outputs @ xi[at].T
+        law[:, at] = region.law @ xi[at].T
+        total[:, at] = region.total @ xi[at].T
+    y = {}
+    forces = {name: s for s, name in enumerate(loop.model.inputs)}
+    for r, name in enumerate(loop.outputs):
+        if name.startswith("f_law"):
+            continue
+        y[name] = law[forces[name]] if name in forces else Y[r]
+    for s, end in enumerate(loop.stations):
+        y["f_bump" if not end else f"f_bump_{end}"] = total[s] - law[s]
+    return Response(t=t, y=y)
+
+
+def simulate_nonlinear(params: VehicleParams | CoachParams, controller: SemiActiveSkyhook | Controller | None,
+                       t: np.ndarray, zd_t: np.ndarray, limits: Limits | None = None, rate_hz: float | None = None,
+                       *, speed: float | None = None) -> Response:
+    """The response of the vehicle of ``params`` (the quarter car for a :class:`railsusp_nb.VehicleParams`, the
+    coach for a :class:`railsusp_nb.CoachParams`) from rest to the track velocity ``zd_t`` [m/s] on the uniform grid
+    ``t`` [s], held between samples as :func:`railsusp_nb.simulate` holds it, under ``controller``: ``None``
+    (passive), a :class:`railsusp_nb.SemiActiveSkyhook`, or any active controller :func:`railsusp_nb.close_loop`
+    accepts (e.g. :class:`railsusp_nb.Skyhook`, the bound's ``StateFeedback``), its force clipped to
+    ``limits.force``; ``limits`` may add a bump stop (:class:`railsusp_nb.Limits`). ``rate_hz=None`` runs the law
+    continuously; a rate [Hz] (1/dt divided by a whole number) evaluates it at that rate and holds the force
+    between. ``speed`` [m/s] is needed for the coach (its wheelset delays, as in ``simulate``).
+
+    Exact (module docstring): with no limit reached it equals ``simulate`` of the linear loop to round-off. The
+    :class:`railsusp_nb.Response` has the vehicle's outputs (``zdd_v``, ``zd_v``, ``defl``, … of the quarter car,
+    ``zdd_front``, ``defl_front``, … of the coach), ``f_act…`` the damper's or actuator's force on the body [N],
+    ``f_bump…`` the bump stop's [N], and a practical law's ``zd_v_est…``. :func:`nonlinear_run` also gives every
+    switch. Raises ``TypeError``/``ValueError`` for bad arguments (naming them and the valid range)."""
+    __tracebackhide__ = True
+    return nonlinear_run(params, controller, t, zd_t, limits, rate_hz, speed=speed).response

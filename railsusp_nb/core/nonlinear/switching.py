@@ -1,0 +1,118 @@
+"""Where a region ends: every crossing of a boundary, found on the exact solution, none missed.
+
+Inside a region the loop is linear with its inputs held over the step, so from a point x₀ the state is the
+matrix-exponential series ``x(τ) = x₀ + Σ_{m>=1} τᵐ/m! A^{m−1} x'(0)`` and every boundary g (an affine function of
+the state) is a power series in τ whose coefficients are rows of the region times x'(0); at the package's steps
+(|λ| dt <= 0.63) it converges to round-off in a few tens of terms (the order is chosen per region). Two ways of
+knowing that a step has no crossing, and one of finding it:
+
+* **over a run of steps at once**: with g₀, g₁ the values at the ends of a step and M a bound on |g''| over it,
+  g lies within M dt²/8 of the chord, so g of one sign at both ends with min |g| > M dt²/8 cannot vanish in between.
+  M = Σᵢ |x'(0)ᵢ| Σ_m dtᵐ/m! |(b A^{m+1})ᵢ| bounds |b A e^{Aτ} x'(0)|, a row per boundary and region;
+* **inside a step**: the series of g is a polynomial; on [α, β] the same chord test with its own curvature bound
+  (Σ m(m−1)|a_m| Lᵐ) proves no root, and |g'| > M (β − α)/2 at the middle proves g monotone (one root at most);
+  otherwise the interval is halved, the left half first. A pair of crossings closer than any step — which a
+  sign-change search misses — dips g below 0 by about M δ²/8 and is found by halving down to width δ;
+* the root in a monotone bracket by Newton's method kept inside the bracket, on the polynomial, to round-off.
+
+A boundary that has just been crossed is exactly 0 at the start of the new region (it is the same surface): its
+value is set to 0 and its sign taken from the first non-zero coefficient of its series (the side the flow moves
+to), never from the round-off of its value.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["earliest_crossing"]
+
+#: coefficients below this share of the series' size count as 0 when a sign is read from them
+_ZERO = 1e-12
+#: halvings of a step before a touch of 0 without a sign change is taken for a graze (no crossing)
+_DEPTH = 48
+
+
+def _horner(coefficients: list[float], s: float) -> float:
+    value = 0.0
+    for a in reversed(coefficients):
+        value = value * s + a
+    return value
+
+
+def _root(p: list[float], dp: list[float], a: float, b: float) -> float:
+    """The one root of p in the bracket [a, b] (p(a) > 0 > p(b), p monotone there): Newton's steps kept inside
+    the bracket, halving where a step would leave it, to round-off."""
+    s = 0.5 * (a + b)
+    for _ in range(100):
+        value = _horner(p, s)
+        if value > 0.0:
+            a = s
+        elif value < 0.0:
+            b = s
+        else:
+            return s
+        slope = _horner(dp, s)
+        step = s - value / slope if slope != 0.0 else a - 1.0
+        s_new = step if a < step < b else 0.5 * (a + b)
+        if abs(s_new - s) <= 4e-16 * max(s, 1e-300) or b - a <= 4e-16 * b:
+            return b if _horner(p, s_new) > 0.0 else s_new
+        s = s_new
+    return b
+
+
+def _first_root(p: list[float]) -> float | None:
+    """The first s in (0, 1] where Σ p_m sᵐ (p_0 > 0) falls below 0, None if it never does."""
+    size = max(abs(a) for a in p)
+    while abs(p[-1]) <= 1e-20 * size:                 # the rest is below round-off
+        p = p[:-1]
+    dp = [m * p[m] for m in range(1, len(p))]
+    curvature = sum(m * (m - 1) * abs(p[m]) for m in range(2, len(p)))
+    stack = [(0.0, 1.0, p[0], _horner(p, 1.0), 0)]
+    while stack:
+        a, b, pa, pb, depth = stack.pop()
+        width = b - a
+        if pa > 0.0 and pb > 0.0 and min(pa, pb) > curvature * width * width / 8.0:
+            continue
+        monotone = abs(_horner(dp, 0.5 * (a + b))) > curvature * width / 2.0
+        if pb < 0.0 and (monotone or depth >= _DEPTH):
+            return _root(p, dp, a, b) if pa > 0.0 else a
+        if monotone or depth >= _DEPTH:
+            continue
+        mid = 0.5 * (a + b)
+        pm = _horner(p, mid)
+        stack.append((mid, b, pm, pb, depth + 1))       # the right half after the left
+        stack.append((a, mid, pa, pm, depth + 1))
+    return None
+
+
+def earliest_crossing(coefficients: list[list[float]], length: float, zero: list[int]) -> tuple[float, int] | None:
+    """The first crossing over ``length`` [s] of the boundaries whose series are ``coefficients`` (per boundary
+    a_m of τᵐ, m = 0, 1, …): ``(τ, boundary)``, or None. ``zero`` holds for each boundary how many of its leading
+    coefficients are known to be 0 at τ = 0 (1 just crossed; 2 where the flow left a sliding surface, tangent to
+    it): they are set to 0 and the factor τ taken out, so that its sign is the flow's, not round-off's. A boundary
+    whose series vanishes (a surface the flow runs along) does not end the region. (Plain floats: a step has a few
+    boundaries of a few tens of terms, where NumPy's per-call cost would dominate.)"""
+    best = None
+    for j, row in enumerate(coefficients):
+        scale, p = 1.0, []
+        for a in row:
+            p.append(a * scale)
+            scale *= length
+        known = zero[j]
+        if known:
+            p[:known] = [0.0] * known
+        else:
+            # the chord test over the whole interval with the polynomial's own curvature bound
+            curvature = sum(m * (m - 1) * abs(p[m]) for m in range(2, len(p))) / 8.0
+            if p[0] > curvature and sum(p) > curvature:
+                continue
+        size = max(abs(a) for a in p)
+        if size == 0.0:
+            continue
+        lead = next(m for m, a in enumerate(p) if abs(a) > _ZERO * size)
+        if p[lead] < 0.0:
+            return 0.0, j                                # leaves at once: the flow points out of the region
+        s = _first_root(p[lead:] if lead else p)         # s^lead q(s) has the sign of q on (0, 1]
+        if s is not None and (best is None or s < best[0]):
+            best = (s, j)
+    return None if best is None else (best[0] * length, best[1])
