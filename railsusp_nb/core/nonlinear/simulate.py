@@ -308,6 +308,9 @@ def _march(run: _Run, W: np.ndarray, evaluated: tuple, period: int, t: np.ndarra
         k += 1
         XW[k, :n] = x
     keys[N - 1] = run.ids[region.key]
+    if period and (N - 1) % period == 0:
+        xi = np.concatenate([x, W[N - 1]])
+        XW[N - 1, held] = [law.value(xi) for law in evaluated]
     return XW, keys
 
 

@@ -55,9 +55,9 @@ def _root(p: list[float], dp: list[float], a: float, b: float) -> float:
         step = s - value / slope if slope != 0.0 else a - 1.0
         s_new = step if a < step < b else 0.5 * (a + b)
         if abs(s_new - s) <= 4e-16 * max(s, 1e-300) or b - a <= 4e-16 * b:
-            return b if _horner(p, s_new) > 0.0 else s_new
+            return s_new
         s = s_new
-    return b
+    return s
 
 
 def _first_root(p: list[float]) -> float | None:
