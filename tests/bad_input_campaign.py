@@ -2611,6 +2611,64 @@ accept(
 )
 
 
+# ------------------------------------------------------------------- 16. semi-active, limits, nonlinear
+SAS = rs.SemiActiveSkyhook
+refuse("SemiActiveSkyhook", "c_min > c_max", lambda: SAS(3e4, 5e3, 1e3), "c_min", 5e3)
+refuse("SemiActiveSkyhook", "c_min negative", lambda: SAS(3e4, -1.0, 1e3), "c_min", -1.0)
+refuse("SemiActiveSkyhook", "c_max NaN", lambda: SAS(3e4, 0.0, NAN), "c_max", NAN)
+refuse("SemiActiveSkyhook", "c_max inf", lambda: SAS(3e4, 0.0, INF), "c_max", INF)
+refuse("SemiActiveSkyhook", "c_sky 0", lambda: SAS(0.0, 0.0, 1e3), "c_sky", 0.0)
+refuse("SemiActiveSkyhook", "c_sky '3e4'", lambda: SAS("3e4", 0.0, 1e3), "c_sky", "3e4")
+refuse("SemiActiveSkyhook", "law unknown", lambda: SAS(3e4, 0.0, 1e3, law="skyhook"), "law", "skyhook")
+refuse("SemiActiveSkyhook", "law None", lambda: SAS(3e4, 0.0, 1e3, law=None), "law")
+refuse("SemiActiveSkyhook", "fc negative", lambda: SAS(3e4, 0.0, 1e3, fc=-1.0), "fc", -1.0)
+refuse("SemiActiveSkyhook", "zeta 0", lambda: SAS(3e4, 0.0, 1e3, fc=0.1, zeta=0.0), "zeta", 0.0)
+accept("SemiActiveSkyhook", "c_min = 0 = c_max edge", lambda: SAS(3e4, 0.0, 0.0))
+accept("SemiActiveSkyhook", "on-off, practical", lambda: SAS(3e4, 1e3, 4e4, law="on-off", fc=0.1))
+refuse("Limits", "force negative", lambda: rs.Limits(force=-1.0), "force", -1.0)
+refuse("Limits", "force 0", lambda: rs.Limits(force=0.0), "force", 0.0)
+refuse("Limits", "force NaN", lambda: rs.Limits(force=NAN), "force", NAN)
+refuse("Limits", "stroke negative", lambda: rs.Limits(stroke=-0.01, bump_stiffness=1e6), "stroke", -0.01)
+refuse("Limits", "stroke 2 m", lambda: rs.Limits(stroke=2.0, bump_stiffness=1e6), "stroke", 2.0)
+refuse("Limits", "bump_stiffness without stroke", lambda: rs.Limits(bump_stiffness=1e6), "bump_stiffness", 1e6)
+refuse("Limits", "stroke without bump_stiffness", lambda: rs.Limits(stroke=0.01), "stroke", 0.01)
+refuse("Limits", "bump_stiffness negative", lambda: rs.Limits(stroke=0.01, bump_stiffness=-1.0), "bump_stiffness",
+       -1.0)
+accept("Limits", "no limits", lambda: rs.Limits())
+SIMNL = rs.simulate_nonlinear
+SEMI = SAS(3e4, 1e3, 4e4)
+refuse("simulate_nonlinear", "params None", lambda: SIMNL(None, SEMI, T2, ZD2), "params")
+refuse("simulate_nonlinear", "params a LinearModel", lambda: SIMNL(QC, SEMI, T2, ZD2), "params")
+refuse("simulate_nonlinear", "controller 3e4", lambda: SIMNL(MK3, 3e4, T2, ZD2), "controller")
+refuse("simulate_nonlinear", "limits 0.01", lambda: SIMNL(MK3, SEMI, T2, ZD2, limits=0.01), "limits")
+refuse("simulate_nonlinear", "force limit on a semi-active damper",
+       lambda: SIMNL(MK3, SEMI, T2, ZD2, rs.Limits(force=1e3)), "force")
+refuse("simulate_nonlinear", "force limit with no actuator", lambda: SIMNL(MK3, None, T2, ZD2, rs.Limits(force=1e3)),
+       "force")
+refuse("simulate_nonlinear", "t non-uniform", lambda: SIMNL(MK3, SEMI, np.r_[T2[:1000], T2[1000:] + 5e-4], ZD2), "t")
+refuse("simulate_nonlinear", "t too coarse", lambda: SIMNL(MK3, SEMI, rs.time_grid(2.0, 0.1), np.zeros(21)), "dt")
+refuse("simulate_nonlinear", "zd_t wrong length", lambda: SIMNL(MK3, SEMI, T2, ZD2[:-1]), "zd_t")
+refuse("simulate_nonlinear", "zd_t with NaN", lambda: SIMNL(MK3, SEMI, T2, np.where(T2 > 1, NAN, ZD2)), "zd_t")
+refuse("simulate_nonlinear", "rate_hz not 1/(k dt)", lambda: SIMNL(MK3, SEMI, T2, ZD2, rate_hz=300.0), "rate_hz", 300.0)
+refuse("simulate_nonlinear", "rate_hz 0", lambda: SIMNL(MK3, SEMI, T2, ZD2, rate_hz=0.0), "rate_hz", 0.0)
+refuse("simulate_nonlinear", "coach without speed", lambda: SIMNL(COACH, SEMI, T2, ZD2), "speed")
+accept("simulate_nonlinear", "passive with a bump stop",
+       lambda: SIMNL(MK3, None, T2, ZD2, rs.Limits(stroke=0.01, bump_stiffness=1e6)))
+accept("simulate_nonlinear", "digital on-off at 250 Hz", lambda: SIMNL(MK3, SAS(3e4, 1e3, 4e4, "on-off"), T2, ZD2,
+                                                                     rate_hz=250.0))
+NLRQ = rs.nonlinear_ride_quality
+refuse("nonlinear_ride_quality", "track None", lambda: NLRQ(MK3, SEMI, None, 5.0, 2), "track")
+refuse("nonlinear_ride_quality", "duration 0.1 s", lambda: NLRQ(MK3, SEMI, TRACK, 0.1, 2), "duration", 0.1)
+refuse("nonlinear_ride_quality", "duration NaN", lambda: NLRQ(MK3, SEMI, TRACK, NAN, 2), "duration", NAN)
+refuse("nonlinear_ride_quality", "one seed", lambda: NLRQ(MK3, SEMI, TRACK, 5.0, 1), "seeds", 1)
+refuse("nonlinear_ride_quality", "seeds repeated", lambda: NLRQ(MK3, SEMI, TRACK, 5.0, (1, 1)), "seeds")
+refuse("nonlinear_ride_quality", "seeds '4'", lambda: NLRQ(MK3, SEMI, TRACK, 5.0, "4"), "seeds", "4")
+refuse("nonlinear_ride_quality", "confidence 1", lambda: NLRQ(MK3, SEMI, TRACK, 5.0, 2, confidence=1.0), "confidence",
+       1.0)
+refuse("nonlinear_ride_quality", "warm_up negative", lambda: NLRQ(MK3, SEMI, TRACK, 5.0, 2, warm_up=-1.0), "warm_up",
+       -1.0)
+accept("nonlinear_ride_quality", "two seeds given", lambda: NLRQ(MK3, SEMI, TRACK, 2.0, (3, 7), warm_up=1.0))
+
 # ------------------------------------------------------------------------------- decisions after review
 # Cases whose expectation the review of the results changed: the behaviour found is the right one, for the reason
 # given. (ep, start of desc) -> (new expectation, parameter to be named for a refusal, reason)
