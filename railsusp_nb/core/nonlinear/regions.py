@@ -188,7 +188,8 @@ class Region:
     ``run_states`` (Φ¹ … Φ^RUN stacked) and ``run_inputs`` (Φ^{i−l} Γ, l <= i) give :data:`RUN` steps as one
     product, the states after them ``run_states @ x + run_inputs @ w[0 … RUN−1]``, the rounding of the one-step
     recursion. ``steady``: the boundaries read of w only its constant (so a boundary's value at the end of a step
-    is that at the start of the next)."""
+    is that at the start of the next). ``stacked_series`` is ``series`` as one matrix (m-major rows), ``exponents``
+    1 … order."""
 
     key: tuple
     phi: np.ndarray
@@ -205,6 +206,8 @@ class Region:
     run_states: np.ndarray
     run_inputs: np.ndarray
     steady: bool
+    stacked_series: np.ndarray
+    exponents: np.ndarray
 
 
 def _forces(loop: OpenLoop, laws: tuple, bumps: tuple, key: tuple) -> tuple[np.ndarray, np.ndarray]:
@@ -290,4 +293,6 @@ def region_data(loop: OpenLoop, laws: tuple, bumps: tuple, key: tuple, dt: float
     varying = np.delete(bounds[:, n:], loop.constant, axis=1)
     return Region(key=key, phi=phi, gamma=gamma, flow=flow, bounds=bounds, owners=tuple(owners), series=series,
                   bound_series=bound_series, curvature=curvature, outputs=outputs, law=law, total=total,
-                  run_states=run_states, run_inputs=run_inputs, steady=not varying.any())
+                  run_states=run_states, run_inputs=run_inputs, steady=not varying.any(),
+                  stacked_series=np.ascontiguousarray(series.reshape(order * n, n)),
+                  exponents=np.arange(1, order + 1, dtype=float))

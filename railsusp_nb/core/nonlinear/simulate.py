@@ -176,7 +176,7 @@ class _Run:
                 if same_instant > _MAX_AT_ONCE:
                     raise RuntimeError(f"the law switched {same_instant} times at t = {t + tau:.9g} s without "
                                        "moving: no region accepts the state there")
-            region, zero = self.cross(region, j, np.concatenate([x, w]), t + tau)
+            region, zero = self.cross(region, j, np.concatenate([x, w]) if when > 0.0 else xi, t + tau)
             if tau == 0.0:
                 at_start = region
 
@@ -213,8 +213,8 @@ def _series(region: Region, xi: np.ndarray, rate: np.ndarray, rows: list[int] | 
 
 def _state(region: Region, x: np.ndarray, rate: np.ndarray, tau: float) -> np.ndarray:
     """The state ``tau`` [s] after ``x`` (derivative ``rate`` there) on the region's exact series."""
-    powers = tau ** np.arange(1, region.series.shape[0] + 1)
-    return x + powers @ (region.series @ rate)
+    order = region.series.shape[0]
+    return x + (tau ** region.exponents) @ (region.stacked_series @ rate).reshape(order, x.size)
 
 
 def _digital_period(rate_hz: float | None, dt: float) -> int:

@@ -39,10 +39,10 @@ def _horner(coefficients: list[float], s: float) -> float:
     return value
 
 
-def _root(p: list[float], dp: list[float], a: float, b: float) -> float:
-    """The one root of p in the bracket [a, b] (p(a) > 0 > p(b), p monotone there): Newton's steps kept inside
-    the bracket, halving where a step would leave it, to round-off."""
-    s = 0.5 * (a + b)
+def _root(p: list[float], dp: list[float], a: float, b: float, pa: float, pb: float) -> float:
+    """The one root of p in the bracket [a, b] (p(a) = ``pa`` > 0 > p(b) = ``pb``, p monotone there): Newton's
+    steps from the chord's root, kept inside the bracket, halving where a step would leave it, to round-off."""
+    s = a + (b - a) * pa / (pa - pb)
     for _ in range(100):
         value = _horner(p, s)
         if value > 0.0:
@@ -63,7 +63,7 @@ def _root(p: list[float], dp: list[float], a: float, b: float) -> float:
 def _first_root(p: list[float]) -> float | None:
     """The first s in (0, 1] where Σ p_m sᵐ (p_0 > 0) falls below 0, None if it never does."""
     size = max(abs(a) for a in p)
-    while abs(p[-1]) <= 1e-20 * size:                 # the rest is below round-off
+    while abs(p[-1]) <= 1e-17 * size:                 # the rest is below round-off
         p = p[:-1]
     dp = [m * p[m] for m in range(1, len(p))]
     curvature = sum(m * (m - 1) * abs(p[m]) for m in range(2, len(p)))
@@ -75,7 +75,7 @@ def _first_root(p: list[float]) -> float | None:
             continue
         monotone = abs(_horner(dp, 0.5 * (a + b))) > curvature * width / 2.0
         if pb < 0.0 and (monotone or depth >= _DEPTH):
-            return _root(p, dp, a, b) if pa > 0.0 else a
+            return _root(p, dp, a, b, pa, pb) if pa > 0.0 else a
         if monotone or depth >= _DEPTH:
             continue
         mid = 0.5 * (a + b)
@@ -101,15 +101,12 @@ def earliest_crossing(coefficients: list[list[float]], length: float, zero: list
         known = zero[j]
         if known:
             p[:known] = [0.0] * known
-        else:
-            # the chord test over the whole interval with the polynomial's own curvature bound
-            curvature = sum(m * (m - 1) * abs(p[m]) for m in range(2, len(p))) / 8.0
-            if p[0] > curvature and sum(p) > curvature:
+        lead = 0
+        if known or p[0] <= 0.0:
+            size = max(abs(a) for a in p)
+            if size == 0.0:
                 continue
-        size = max(abs(a) for a in p)
-        if size == 0.0:
-            continue
-        lead = next(m for m, a in enumerate(p) if abs(a) > _ZERO * size)
+            lead = next(m for m, a in enumerate(p) if abs(a) > _ZERO * size)
         if p[lead] < 0.0:
             return 0.0, j                                # leaves at once: the flow points out of the region
         s = _first_root(p[lead:] if lead else p)         # s^lead q(s) has the sign of q on (0, 1]
