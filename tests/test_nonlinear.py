@@ -1,6 +1,6 @@
 """The exact piecewise-linear simulation (railsusp_nb.simulate_nonlinear): linear where no limit binds, the passive
 damper where it cannot vary, every switch found (a pair of crossings inside one step), Filippov sliding independent
-of the step, the digital law held, the limits kept, and bad input refused."""
+of the step, the digital law held, the limits kept. Bad input: tests/test_validation.py and the campaign."""
 
 from __future__ import annotations
 
@@ -183,39 +183,3 @@ def test_the_bump_stop_pushes_back_beyond_the_free_travel():
     assert beyond.any()
     expected = np.where(beyond, -BUMP.bump_stiffness * (r["defl"] - np.sign(r["defl"]) * BUMP.stroke), 0.0)
     assert np.abs(r["f_bump"] - expected).max() < 1e-9 * np.abs(expected).max()
-
-
-@pytest.mark.parametrize("make, parameter", [
-    (lambda: rs.SemiActiveSkyhook(30e3, 5e3, 1e3), "c_min"),
-    (lambda: rs.SemiActiveSkyhook(30e3, -1.0, 1e3), "c_min"),
-    (lambda: rs.SemiActiveSkyhook(0.0, 0.0, 1e3), "c_sky"),
-    (lambda: rs.SemiActiveSkyhook(30e3, 0.0, float("nan")), "c_max"),
-    (lambda: rs.SemiActiveSkyhook(30e3, 0.0, 1e3, law="skyhook"), "law"),
-    (lambda: rs.SemiActiveSkyhook(30e3, 0.0, 1e3, fc=-1.0), "fc"),
-    (lambda: rs.Limits(force=-1.0), "force"),
-    (lambda: rs.Limits(force=0.0), "force"),
-    (lambda: rs.Limits(stroke=-0.01, bump_stiffness=1e6), "stroke"),
-    (lambda: rs.Limits(bump_stiffness=1e6), "bump_stiffness"),
-    (lambda: rs.Limits(stroke=0.01), "stroke"),
-    (lambda: rs.simulate_nonlinear(MK3, rs.SemiActiveSkyhook(3e4, 0, 4e4), T, ZD, rs.Limits(force=1e3)), "force"),
-    (lambda: rs.simulate_nonlinear(MK3, rs.Skyhook(3e4), T, ZD, rate_hz=300.0), "rate_hz"),
-    (lambda: rs.simulate_nonlinear(MK3, rs.Skyhook(3e4), T, ZD[:-1]), "zd_t"),
-    (lambda: rs.simulate_nonlinear(rs.MK3_COACH, rs.Skyhook(3e4), T, ZD), "speed"),
-    (lambda: rs.nonlinear_ride_quality(MK3, None, TRACK, 0.1, 2), "duration"),
-    (lambda: rs.nonlinear_ride_quality(MK3, None, TRACK, 5.0, 1), "seeds"),
-])
-def test_bad_input_is_refused_naming_the_parameter(make, parameter):
-    with pytest.raises(ValueError, match=parameter):
-        make()
-
-
-@pytest.mark.parametrize("make, parameter", [
-    (lambda: rs.simulate_nonlinear("MK3", None, T, ZD), "params"),
-    (lambda: rs.simulate_nonlinear(MK3, 30e3, T, ZD), "controller"),
-    (lambda: rs.simulate_nonlinear(MK3, None, T, ZD, limits=0.01), "limits"),
-    (lambda: rs.SemiActiveSkyhook("30e3", 0.0, 1e3), "c_sky"),
-    (lambda: rs.nonlinear_ride_quality(MK3, None, "track", 5.0, 2), "track"),
-])
-def test_a_wrong_kind_of_argument_is_a_type_error(make, parameter):
-    with pytest.raises(TypeError, match=parameter):
-        make()

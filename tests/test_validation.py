@@ -270,6 +270,42 @@ CASES = {
         (lambda: rs.series(PLANT, LAW), ValueError, "feedback loop"),
         (lambda: rs.series(PLANT, None), TypeError, "second"),
     ],
+    "SemiActiveSkyhook": [
+        (lambda: rs.SemiActiveSkyhook(30e3, 5e3, 1e3), ValueError, "c_min = 5000.0 is above c_max"),
+        (lambda: rs.SemiActiveSkyhook(30e3, -1.0, 1e3), ValueError, "c_min"),
+        (lambda: rs.SemiActiveSkyhook(0.0, 0.0, 1e3), ValueError, "c_sky"),
+        (lambda: rs.SemiActiveSkyhook("30e3", 0.0, 1e3), TypeError, "c_sky"),
+        (lambda: rs.SemiActiveSkyhook(30e3, 0.0, math.nan), ValueError, "c_max"),
+        (lambda: rs.SemiActiveSkyhook(30e3, 0.0, 1e3, law="skyhook"), ValueError, "law"),
+        (lambda: rs.SemiActiveSkyhook(30e3, 0.0, 1e3, fc=-1.0), ValueError, "fc"),
+    ],
+    "Limits": [
+        (lambda: rs.Limits(force=-1.0), ValueError, "force"),
+        (lambda: rs.Limits(force=0.0), ValueError, "force"),
+        (lambda: rs.Limits(stroke=-0.01, bump_stiffness=1e6), ValueError, "stroke"),
+        (lambda: rs.Limits(bump_stiffness=1e6), ValueError, "bump_stiffness = 1000000.0 is given without stroke"),
+        (lambda: rs.Limits(stroke=0.01), ValueError, "stroke = 0.01 is given without bump_stiffness"),
+    ],
+    "simulate_nonlinear": [
+        (lambda: rs.simulate_nonlinear("MK3", None, T, ZERO), TypeError, "params"),
+        (lambda: rs.simulate_nonlinear(rs.MK3, 30e3, T, ZERO), TypeError, "controller"),
+        (lambda: rs.simulate_nonlinear(rs.MK3, None, T, ZERO, limits=0.01), TypeError, "limits"),
+        (lambda: rs.simulate_nonlinear(rs.MK3, rs.SemiActiveSkyhook(3e4, 0.0, 4e4), T, ZERO, rs.Limits(force=1e3)),
+         ValueError, "force"),
+        (lambda: rs.simulate_nonlinear(rs.MK3, rs.Skyhook(3e4), T, ZERO, rate_hz=300.0), ValueError, "rate_hz"),
+        (lambda: rs.simulate_nonlinear(rs.MK3, rs.Skyhook(3e4), T, ZERO[:-1]), ValueError, "zd_t"),
+        (lambda: rs.simulate_nonlinear(rs.MK3_COACH, rs.Skyhook(3e4), T, ZERO), ValueError, "speed is required"),
+    ],
+    "nonlinear_run": [
+        (lambda: rs.nonlinear_run(rs.MK3, None, T[::-1], ZERO), ValueError, "uniform"),
+        (lambda: rs.nonlinear_run(rs.MK3, None, T, ZERO, rate_hz=-1.0), ValueError, "rate_hz"),
+    ],
+    "nonlinear_ride_quality": [
+        (lambda: rs.nonlinear_ride_quality(rs.MK3, None, TRACK, 0.1, 2), ValueError, "duration"),
+        (lambda: rs.nonlinear_ride_quality(rs.MK3, None, TRACK, 5.0, 1), ValueError, "seeds"),
+        (lambda: rs.nonlinear_ride_quality(rs.MK3, None, "track", 5.0, 2), TypeError, "track"),
+        (lambda: rs.nonlinear_ride_quality(rs.MK3, None, TRACK, 5.0, 2, confidence=1.0), ValueError, "confidence"),
+    ],
     "simulate": [
         (lambda: rs.simulate(PLANT, "t", ZERO), TypeError, "t"),
         (lambda: rs.simulate(PLANT, T, ZERO[:5]), ValueError, "zd_t"),
@@ -605,7 +641,7 @@ NOT_ENTRY_POINTS = {
     "NotStableError", "RideQuality", "SimulatedRms", "Weighting",
     "Drift", "GainOptimum", "GradientResult", "OpenLoopRide", "OperatingPoint", "PaperRow", "StepResult",
     "TrendCheck", "Bound", "CoachBound", "BoundFront", "Headline", "Margins", "Crossover", "NoiseSweep", "SkyhookFront",
-    "WorstEnd",
+    "WorstEnd", "Interval", "NonlinearRide", "NonlinearRun", "Switch",
 }
 
 

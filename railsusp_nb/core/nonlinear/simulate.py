@@ -277,8 +277,9 @@ def _march(run: _Run, W: np.ndarray, evaluated: tuple, period: int, t: np.ndarra
     XW[:, n:] = W
     W = XW[:, n:]
     keys = np.zeros(N, dtype=int)
-    x, region, start = _settle(run, run.initial(), XW[0, :n].copy(), W[0], t[0])
-    keys[0] = run.ids[start.key]
+    region = _settle(run, run.initial(), XW[0], t[0])
+    x = XW[0, :n].copy()
+    keys[0] = run.ids[region.key]
     chord = dt * dt / 8.0
     k = 0
     while k < N - 1:
@@ -314,10 +315,10 @@ def _march(run: _Run, W: np.ndarray, evaluated: tuple, period: int, t: np.ndarra
     return XW, keys
 
 
-def _settle(run: _Run, region: Region, x: np.ndarray, w: np.ndarray, t: float) -> tuple[np.ndarray, Region, Region]:
-    """The region the flow enters from ``x`` at ``t`` (at rest every boundary is 0 and the flow decides)."""
+def _settle(run: _Run, region: Region, xi: np.ndarray, t: float) -> Region:
+    """The region the flow enters from the point ``xi`` = [x; w] at ``t`` (at rest every boundary is 0 and the flow
+    decides); the changes on the way are not switches of the run."""
     for _ in range(_MAX_AT_ONCE):
-        xi = np.concatenate([x, w])
         if not region.owners:
             break
         hit = earliest_crossing(_series(region, xi, region.flow @ xi), 1e-9 * run.dt, [0] * len(region.owners))
@@ -325,7 +326,7 @@ def _settle(run: _Run, region: Region, x: np.ndarray, w: np.ndarray, t: float) -
             break
         region, _ = run.cross(region, hit[1], xi, t)
     run.switches.clear()
-    return x, region, region
+    return region
 
 
 def _response(run: _Run, t: np.ndarray, xi: np.ndarray, keys: np.ndarray) -> Response:
@@ -352,6 +353,7 @@ def _response(run: _Run, t: np.ndarray, xi: np.ndarray, keys: np.ndarray) -> Res
     return Response(t=t, y=y)
 
 
+@single_threaded
 def simulate_nonlinear(params: VehicleParams | CoachParams, controller: SemiActiveSkyhook | Controller | None,
                        t: np.ndarray, zd_t: np.ndarray, limits: Limits | None = None, rate_hz: float | None = None,
                        *, speed: float | None = None) -> Response:
