@@ -6,10 +6,11 @@ of the coach for a confidence interval in <= 30 s; agreement with solve_ivp (DOP
 10 s seeded record to 1e-6 of each output's peak.
 
 Baseline: ``tests/ivp_reference.py`` — the same law and stop from the package's plant matrices, integrated by
-solve_ivp sample by sample with the track velocity held, the law's kinks and the stop's edges as events. Which is
-more exact: ours. Between switches it is the matrix exponential of the region (round-off only) and each switch is
-the root of the exact series to round-off; solve_ivp's error is its local tolerance accumulated over its steps,
-and it meets each kink of the law within its error control rather than on it.
+solve_ivp sample by sample with the track velocity held, each mode of the law run smooth and ended at a terminal
+event. Which is more exact: ours, by construction — between switches the region's matrix exponential (round-off
+only), each switch the root of the exact series to round-off; the reference carries DOP853's truncation and locates
+each event on its interpolating dense output. The script prints each against itself (ours on a grid of half the
+step, other instants to split the runs at; solve_ivp at a ten times tighter rtol) beside their difference.
 
 No thread variable is set: the package limits its own BLAS threads (railsusp_nb.core.threads); each of our timings is
 printed beside the same forced single-threaded.
@@ -60,6 +61,18 @@ def main() -> None:
     for name, values in reference.items():
         error = np.abs(run10.response[name] - values).max() / np.abs(values).max()
         print(f"  agreement {name:6s} {error:9.2e} of its peak   (target <= 1e-6)")
+    # which is more exact: each against itself, ours on a grid of half the step (the same held track, other sample
+    # instants to split the runs at), solve_ivp at a ten times tighter rtol
+    fine_t = rs.time_grid(10.0, 5e-4)
+    fine = rs.simulate_nonlinear(rs.MK3, LAW, fine_t, np.repeat(zd10, 2)[:fine_t.size], LIMITS)
+    tighter, _ = clipped_with_bump_stop(rs.MK3, LAW, LIMITS, t10, zd10, rtol=1e-13)
+
+    def worst(a, b) -> float:
+        return max(float(np.abs(a[name] - b[name]).max() / np.abs(b[name]).max()) for name in reference)
+
+    print(f"  ours at dt and dt/2 differ by            {worst({k: fine[k][::2] for k in reference}, run10.response):9.2e}"
+          " of the peak")
+    print(f"  solve_ivp at rtol 1e-12 and 1e-13 by     {worst(tighter, reference):9.2e} of the peak")
 
     print("coach: 32 seeds of the clipped skyhook with bump stops, r.m.s. with 95 % intervals")
     start = time.perf_counter()

@@ -1,7 +1,9 @@
 """An independent reference for the exact nonlinear simulation: the clipped semi-active skyhook with a bump stop on
 the quarter car, integrated by ``scipy.integrate.solve_ivp`` (DOP853, tight tolerances) sample by sample with the
-track velocity held over each, the law's kinks located as events. Built from the package's plant matrices only
-(no region, no series of ours): the law is evaluated in plain Python at every call."""
+track velocity held over each. Inside a mode of the law (which of −c_sky ż_v, −c_min v, −c_max v is the median;
+whether the stop is touched) the right-hand side is smooth, so the integrator runs on it with the mode fixed and
+stops at a terminal event where the mode ends — its own root-finding on its own dense output. Built from the
+package's plant matrices only (no region, no series, no root-finder of ours)."""
 
 from __future__ import annotations
 
@@ -24,38 +26,47 @@ def clipped_with_bump_stop(params: rs.VehicleParams, law: rs.SemiActiveSkyhook, 
     zd_v, zd_b, defl, zdd_v = row("zd_v"), row("zd_b"), row("defl"), row("zdd_v")
     d_acc = plant.D[plant.output_index("zdd_v"), 0]
     s, k_b = limits.stroke, limits.bump_stiffness
+    rows = (-law.c_sky * zd_v, -law.c_min * (zd_v - zd_b), -law.c_max * (zd_v - zd_b))   # the three forces
 
-    def forces(x: np.ndarray) -> tuple[float, float]:
-        v = (zd_v - zd_b) @ x
-        f = sorted((-law.c_sky * (zd_v @ x), -law.c_min * v, -law.c_max * v))[1]
-        d = defl @ x
-        return f, (-k_b * (d - s) if d > s else -k_b * (d + s) if d < -s else 0.0)
+    def bump(x: np.ndarray, side: int) -> float:
+        return 0.0 if side == 0 else -k_b * (defl @ x - side * s)
 
-    def rhs(_: float, x: np.ndarray, zeta: float) -> np.ndarray:
-        f, bump = forces(x)
-        return A @ x + b * (f + bump) + g * zeta
+    def rhs(_: float, x: np.ndarray, zeta: float, order: tuple, side: int) -> np.ndarray:
+        return A @ x + b * (rows[order[1]] @ x + bump(x, side)) + g * zeta
 
-    def elements(x):
-        v = (zd_v - zd_b) @ x
-        return -law.c_sky * (zd_v @ x), -law.c_min * v, -law.c_max * v
+    def boundaries(order: tuple, side: int) -> list:
+        """The mode's boundaries (>= 0 inside), each with the mode beyond it."""
+        high, mid, low = order
+        found = [(lambda x: (rows[high] - rows[mid]) @ x, ((mid, high, low), side)),
+                 (lambda x: (rows[mid] - rows[low]) @ x, ((high, low, mid), side))]
+        if side == 0:
+            found += [(lambda x: s - defl @ x, (order, 1)), (lambda x: defl @ x + s, (order, -1))]
+        else:
+            found += [(lambda x: side * (defl @ x) - s, (order, 0))]
+        return found
 
-    events = [lambda _, x, z: elements(x)[0] - elements(x)[1], lambda _, x, z: elements(x)[0] - elements(x)[2],
-              lambda _, x, z: elements(x)[1] - elements(x)[2], lambda _, x, z: defl @ x - s,
-              lambda _, x, z: defl @ x + s]
     x = np.zeros(len(plant.states))
-    states = [x]
-    contacts = 0
+    mode = ((0, 1, 2), 0)
+    states, forces, contacts = [x], [(rows[1] @ x, 0.0)], 0
     for k in range(t.size - 1):
-        done = solve_ivp(rhs, (t[k], t[k + 1]), x, method="DOP853", rtol=rtol, atol=atol, events=events,
-                         args=(zd_t[k],))
-        x = done.y[:, -1]
+        start = t[k]
+        for _ in range(64):
+            edges = boundaries(*mode)
+            events = []
+            for function, _beyond in edges:
+                event = (lambda f: lambda _t, y, *args: f(y))(function)
+                event.terminal, event.direction = True, -1
+                events.append(event)
+            done = solve_ivp(rhs, (start, t[k + 1]), x, method="DOP853", rtol=rtol, atol=atol, events=events,
+                             args=(zd_t[k], *mode))
+            if done.status != 1:
+                x = done.y[:, -1]
+                break
+            j = next(j for j, times in enumerate(done.t_events) if times.size)
+            start, x = done.t_events[j][0], done.y_events[j][0]
+            contacts += int(mode[1] == 0 and edges[j][1][1] != 0)
+            mode = edges[j][1]
         states.append(x)
-        for j in (3, 4):
-            for te, xe in zip(done.t_events[j], done.y_events[j]):
-                rate = defl @ rhs(te, xe, zd_t[k])
-                contacts += int(rate > 0) if j == 3 else int(rate < 0)
-    X = np.array(states)
-    f = np.array([forces(x) for x in X])
-    total = f.sum(axis=1)
-    return {"zd_v": X @ zd_v, "defl": X @ defl, "f_act": f[:, 0],
-            "zdd_v": X @ zdd_v + d_acc * total}, contacts
+        forces.append((rows[mode[0][1]] @ x, bump(x, mode[1])))
+    X, F = np.array(states), np.array(forces)
+    return {"zd_v": X @ zd_v, "defl": X @ defl, "f_act": F[:, 0], "zdd_v": X @ zdd_v + d_acc * F.sum(axis=1)}, contacts

@@ -100,10 +100,11 @@ def test_a_contact_shorter_than_a_step_is_found():
 
 
 def test_hundreds_of_switches_agree_with_scipy_solve_ivp():
-    """The clipped skyhook with a bump stop against scipy.integrate.solve_ivp (DOP853, rtol 1e-12, the law's kinks
-    and the stop as events) on a seeded record with hundreds of switches. Tolerance 1e-8 of each peak: the
-    reference's own error (its rtol accumulated over ~2000 steps, the kinks crossed within its tolerance) is near
-    1e-10 of the peak; ours is at round-off."""
+    """The clipped skyhook with a bump stop against scipy.integrate.solve_ivp (DOP853, rtol 1e-12, each mode of the
+    law integrated smooth and ended at a terminal event) on a seeded record with hundreds of switches. The two agree
+    to ~1e-13 of each peak here (~1e-12 over 10 s: the reference's truncation and its events located on its dense
+    output); 1e-10 leaves room for the reference's error to grow with the record, not for a missed switch (which
+    moves the response by far more)."""
     from ivp_reference import clipped_with_bump_stop
 
     t = rs.time_grid(1.5, 1e-3)
@@ -114,7 +115,7 @@ def test_hundreds_of_switches_agree_with_scipy_solve_ivp():
     assert sum(1 for s in run.switches if s.part == "law") > 100
     assert sum(1 for s in run.switches if s.part == "bump" and s.after != 0) == contacts > 0
     for name, values in reference.items():
-        assert np.abs(run.response[name] - values).max() < 1e-8 * np.abs(values).max(), name
+        assert np.abs(run.response[name] - values).max() < 1e-10 * np.abs(values).max(), name
 
 
 def _sliding_intervals(run: rs.NonlinearRun) -> list[tuple[float, float]]:
