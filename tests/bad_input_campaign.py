@@ -2652,6 +2652,9 @@ refuse("simulate_nonlinear", "zd_t with NaN", lambda: SIMNL(MK3, SEMI, T2, np.wh
 refuse("simulate_nonlinear", "rate_hz not 1/(k dt)", lambda: SIMNL(MK3, SEMI, T2, ZD2, rate_hz=300.0), "rate_hz", 300.0)
 refuse("simulate_nonlinear", "rate_hz 0", lambda: SIMNL(MK3, SEMI, T2, ZD2, rate_hz=0.0), "rate_hz", 0.0)
 refuse("simulate_nonlinear", "coach without speed", lambda: SIMNL(COACH, SEMI, T2, ZD2), "speed")
+refuse("simulate_nonlinear", "c_max 1e7 N*s/m at 1 ms", lambda: SIMNL(MK3, SAS(3e4, 1e3, 1e7), T2, ZD2), "dt")
+accept("simulate_nonlinear", "bump stop of 1e10 N/m at 1 ms",
+       lambda: SIMNL(MK3, SEMI, T2, ZD2, rs.Limits(stroke=0.005, bump_stiffness=1e10)))
 accept("simulate_nonlinear", "passive with a bump stop",
        lambda: SIMNL(MK3, None, T2, ZD2, rs.Limits(stroke=0.01, bump_stiffness=1e6)))
 accept("simulate_nonlinear", "digital on-off at 250 Hz", lambda: SIMNL(MK3, SAS(3e4, 1e3, 4e4, "on-off"), T2, ZD2,

@@ -228,16 +228,24 @@ def _forces(loop: OpenLoop, laws: tuple, bumps: tuple, key: tuple) -> tuple[np.n
     return total, total - bump_rows
 
 
+#: the largest |A| dt (balanced) whose series is summed: its terms grow to about e^{|A| dt} before they fall, and
+#: the sum loses that factor of its round-off (e⁴ eps ≈ 1e-14)
+_MAX_NORM_STEP = 4.0
+
+
 def _taylor_order(A: np.ndarray, dt: float) -> int:
     """Terms of e^{Aτ} (τ <= dt) after which the next, in the balanced basis, is below 1e-18 of the first."""
+    __tracebackhide__ = True
     balanced, _ = linalg.matrix_balance(A, permute=False)
     norm = max(np.abs(balanced).sum(axis=1).max(), 1e-300) * dt
+    if norm > _MAX_NORM_STEP:
+        raise ValueError(f"dt = {dt!r} s is too coarse for a region's fastest dynamics (|A| dt = {norm:.3g}, a bump "
+                         f"stop or damper far stiffer than the suspension); valid: |A| dt <= {_MAX_NORM_STEP:g}, a "
+                         "finer grid or a softer bump_stiffness or c_max")
     term, m = 1.0, 0
     while term > 1e-18 or m < 4:
         m += 1
         term *= norm / m
-        if m > 200:
-            raise ValueError(f"dt = {dt!r} s is too coarse for the region's fastest dynamics (|A| dt = {norm:.3g})")
     return m
 
 

@@ -149,7 +149,7 @@ class _Run:
             zero = [2 if (o == s and b.part == "law" and b.mode == back) else 0 for o, b in new.owners]
         else:
             zero = [1 if (o == s and b.part == boundary.part and b.mode == before) else 0 for o, b in new.owners]
-        self.switches.append(Switch(t, self.loop.stations[s], boundary.part, before, after))
+        self.switches.append(Switch(float(t), self.loop.stations[s], boundary.part, before, after))
         return new, zero
 
     def step(self, region: Region, x: np.ndarray, w: np.ndarray, t: float) -> tuple[np.ndarray, Region, Region]:
@@ -251,7 +251,19 @@ def _checked(params: object, controller: object, t: object, zd_t: object, limits
 def nonlinear_run(params: VehicleParams | CoachParams, controller: SemiActiveSkyhook | Controller | None,
                   t: np.ndarray, zd_t: np.ndarray, limits: Limits | None = None, rate_hz: float | None = None, *,
                   speed: float | None = None) -> NonlinearRun:
-    """:func:`simulate_nonlinear` with every switch it made (:class:`NonlinearRun`)."""
+    """:func:`simulate_nonlinear` with every switch it made (:class:`NonlinearRun`): here the clipped skyhook with a
+    bump stop 12 mm from rest, over 2 s of track.
+
+    >>> import railsusp_nb as rs
+    >>> t = rs.time_grid(2.0, 1e-3)
+    >>> zd = rs.RandomTrack().sample_velocity(t, seed=1)
+    >>> run = rs.nonlinear_run(rs.MK3, rs.SemiActiveSkyhook(30e3, 1e3, 40e3), t, zd,
+    ...                        rs.Limits(stroke=0.012, bump_stiffness=1e6))
+    >>> len(run.switches), sum(s.part == "bump" for s in run.switches)
+    (171, 5)
+    >>> print(f"{abs(run.response['f_act']).max():.0f} N")
+    1088 N
+    """
     __tracebackhide__ = True
     t, zd, dt, limits = _checked(params, controller, t, zd_t, limits)
     period = _digital_period(rate_hz, dt)
