@@ -70,8 +70,8 @@ def main() -> None:
     def worst(a, b) -> float:
         return max(float(np.abs(a[name] - b[name]).max() / np.abs(b[name]).max()) for name in reference)
 
-    print(f"  ours at dt and dt/2 differ by            {worst({k: fine[k][::2] for k in reference}, run10.response):9.2e}"
-          " of the peak")
+    halved = worst({k: fine[k][::2] for k in reference}, run10.response)
+    print(f"  ours at dt and dt/2 differ by            {halved:9.2e} of the peak")
     print(f"  solve_ivp at rtol 1e-12 and 1e-13 by     {worst(tighter, reference):9.2e} of the peak")
 
     print("coach: 32 seeds of the clipped skyhook with bump stops, r.m.s. with 95 % intervals")

@@ -81,8 +81,9 @@ def _laws(loop: OpenLoop, controller: object, limits: Limits, digital: bool) -> 
                              "valid: force=None for the passive vehicle")
         evaluated = [Fixed(zero) for _ in range(S)]
     else:
-        evaluated = [Fixed(loop.law[s]) if limits.force is None else Saturated(loop.law[s], limits.force,
-                                                                                 loop.n + loop.constant) for s in range(S)]
+        one = loop.n + loop.constant
+        evaluated = [Fixed(loop.law[s]) if limits.force is None else Saturated(loop.law[s], limits.force, one)
+                     for s in range(S)]
     if digital:
         held = []
         for s in range(S):
@@ -97,7 +98,8 @@ def _laws(loop: OpenLoop, controller: object, limits: Limits, digital: bool) -> 
     else:
         # a bump stop acts between the body point and the bogie the actuator joins, so its force enters through the
         # actuator's column of B, and its stretch is the model's own deflection output of that station
-        bumps = tuple(BumpStop(loop.defl[s], limits.stroke, limits.bump_stiffness, loop.n + loop.constant) for s in range(S))
+        bumps = tuple(BumpStop(loop.defl[s], limits.stroke, limits.bump_stiffness, loop.n + loop.constant)
+                      for s in range(S))
     return laws, tuple(evaluated), bumps
 
 
