@@ -184,3 +184,30 @@ def test_the_bump_stop_pushes_back_beyond_the_free_travel():
     assert beyond.any()
     expected = np.where(beyond, -BUMP.bump_stiffness * (r["defl"] - np.sign(r["defl"]) * BUMP.stroke), 0.0)
     assert np.abs(r["f_bump"] - expected).max() < 1e-9 * np.abs(expected).max()
+
+
+def test_both_ends_of_the_coach_slide_at_once_and_the_step_does_not_matter():
+    """On the coach each end's on-off law has its own surface ż_end = 0; sliding on both at once, the two
+    equivalent forces are solved together (each end's force moves the other end's floor). The floor velocity stays
+    0 at a sliding end, and on a grid of half the step the shared samples agree to 1e-9 of each peak (round-off
+    of the switching instants, as on the quarter car)."""
+    model = rs.coach(rs.MK3_COACH)
+    dt = rs.delay_step(model, TRACK.speed, 1e-3)
+    t = rs.time_grid(3000 * dt, dt)
+    zd = TRACK.sample_velocity(t, 3)
+    law = rs.SemiActiveSkyhook(60e3, 0.0, 400e3, "on-off")
+    run = rs.nonlinear_run(rs.MK3_COACH, law, t, zd, speed=TRACK.speed)
+    sliding = {}
+    for end in ("front", "rear"):
+        inside = np.zeros(t.size, dtype=bool)
+        for a, b in _sliding_intervals(rs.NonlinearRun(run.response, tuple(s for s in run.switches
+                                                                          if s.station == end))):
+            inside |= (t > a) & (t < b)
+        velocity = run.response[f"zd_{end}"]
+        assert inside.sum() > 50 and np.abs(velocity[inside]).max() < 1e-9 * np.abs(velocity).max(), end
+        sliding[end] = inside
+    assert (sliding["front"] & sliding["rear"]).any()
+    fine_t = rs.time_grid(3000 * dt, dt / 2)
+    fine = rs.simulate_nonlinear(rs.MK3_COACH, law, fine_t, np.repeat(zd, 2)[:fine_t.size], speed=TRACK.speed)
+    for name in ("zdd_front", "zdd_rear", "defl_front", "defl_rear", "f_act_front", "f_act_rear"):
+        assert np.abs(fine[name][::2] - run.response[name]).max() < 1e-9 * np.abs(run.response[name]).max(), name
