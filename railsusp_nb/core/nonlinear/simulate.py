@@ -154,21 +154,27 @@ class _Run:
         self.switches.append(Switch(float(t), self.loop.stations[s], boundary.part, before, after))
         return new, zero
 
-    def step(self, region: Region, x: np.ndarray, w: np.ndarray, t: float) -> tuple[np.ndarray, Region, Region]:
-        """One step of ``dt`` from ``x`` at time ``t`` with the inputs ``w``, every crossing on the exact series:
-        the end state, the region at the end and the region in force just after ``t``."""
+    def step(self, region: Region, x: np.ndarray, w: np.ndarray, t: float, uncertain: list[int]
+             ) -> tuple[np.ndarray, Region, Region]:
+        """One step of ``dt`` from ``x`` at time ``t`` with the inputs ``w``, every crossing on the exact series
+        (``uncertain``: the boundaries the run's chord test could not clear over the whole step): the end state, the
+        region at the end and the region in force just after ``t``."""
         dt, tau, at_start, same_instant = self.dt, 0.0, region, 0
         zero = [0] * len(region.owners)
+        first, rows, end = region, uncertain, None
         while True:
             xi = np.concatenate([x, w])
             rate = region.flow @ xi
-            end = region.phi @ x + region.gamma @ w if tau == 0.0 else _state(region, x, rate, dt - tau)
-            rows = _unclear(region, xi, end, w, rate, dt - tau, zero) if region.owners else []
-            hit = earliest_crossing(_series(region, xi, rate, rows), dt - tau, [zero[j] for j in rows]) if rows \
+            if region is not first or tau > 0.0:
+                end = region.phi @ x + region.gamma @ w if tau == 0.0 else _state(region, x, rate, dt - tau)
+                rows = _unclear(region, xi, end, w, rate, dt - tau, zero) if region.owners else []
+            hit = earliest_crossing(_series(region, xi, rate), dt - tau, [zero[j] for j in rows], rows) if rows \
                 else None
             if hit is None:
+                if end is None:
+                    end = region.phi @ x + region.gamma @ w
                 return end, region, at_start
-            when, j = hit[0], rows[hit[1]]
+            when, j = hit
             if when > 0.0:
                 x = _state(region, x, rate, when)
                 tau += when
@@ -204,13 +210,13 @@ def _unclear(region: Region, xi: np.ndarray, end: np.ndarray, w: np.ndarray, rat
     return unclear
 
 
-def _series(region: Region, xi: np.ndarray, rate: np.ndarray, rows: list[int] | None = None) -> list[list[float]]:
-    """The series in τ of the boundaries ``rows`` (all by default) from the point ``xi`` = [x; w] where x' =
-    ``rate``: each one's value, then the rows of the region's ``bound_series`` times the rate."""
+def _series(region: Region, xi: np.ndarray, rate: np.ndarray) -> list[list[float]]:
+    """The series in τ of every boundary from the point ``xi`` = [x; w] where x' = ``rate``: each one's value,
+    then the rows of the region's ``bound_series`` times the rate."""
     J = len(region.owners)
     terms = (region.bound_series @ rate).tolist()
     values = (region.bounds @ xi).tolist()
-    return [[values[j]] + terms[j::J] for j in (range(J) if rows is None else rows)]
+    return [[values[j]] + terms[j::J] for j in range(J)]
 
 
 def _state(region: Region, x: np.ndarray, rate: np.ndarray, tau: float) -> np.ndarray:
@@ -310,15 +316,17 @@ def _march(run: _Run, W: np.ndarray, evaluated: tuple, period: int, t: np.ndarra
             values = XW[k:end + 1] @ region.bounds.T
             at_ends = values[1:] if region.steady else np.hstack([XW[k + 1:end + 1, :n], W[k:end]]) @ region.bounds.T
             margin = (np.abs(starts @ region.flow.T) @ region.curvature.T) * chord
-            clear = ((values[:-1] > margin) & (at_ends > margin)).all(axis=1)
+            passed = (values[:-1] > margin) & (at_ends > margin)
+            clear = passed.all(axis=1)
             if not clear.all():
                 first = int(np.argmin(clear))
+                uncertain = np.flatnonzero(~passed[first]).tolist()
         keys[k:k + first + 1] = run.ids[region.key]
         k += first
         x = XW[k, :n].copy()
         if first == steps:
             continue
-        x, region, start = run.step(region, x, W[k], t[k])
+        x, region, start = run.step(region, x, W[k], t[k], uncertain)
         keys[k] = run.ids[start.key]
         k += 1
         XW[k, :n] = x
@@ -335,7 +343,8 @@ def _settle(run: _Run, region: Region, xi: np.ndarray, t: float) -> Region:
     for _ in range(_MAX_AT_ONCE):
         if not region.owners:
             break
-        hit = earliest_crossing(_series(region, xi, region.flow @ xi), 1e-9 * run.dt, [0] * len(region.owners))
+        J = len(region.owners)
+        hit = earliest_crossing(_series(region, xi, region.flow @ xi), 1e-9 * run.dt, [0] * J, list(range(J)))
         if hit is None or hit[0] > 0.0:
             break
         region, _ = run.cross(region, hit[1], xi, t)

@@ -85,20 +85,20 @@ def _first_root(p: list[float]) -> float | None:
     return None
 
 
-def earliest_crossing(coefficients: list[list[float]], length: float, zero: list[int]) -> tuple[float, int] | None:
-    """The first crossing over ``length`` [s] of the boundaries whose series are ``coefficients`` (per boundary
-    a_m of τᵐ, m = 0, 1, …): ``(τ, boundary)``, or None. ``zero`` holds for each boundary how many of its leading
+def earliest_crossing(coefficients: list[list[float]], length: float, zero: list[int], rows: list[int]
+                      ) -> tuple[float, int] | None:
+    """The first crossing over ``length`` [s] of the boundaries ``rows`` whose series are ``coefficients[row]``
+    (a_m of τᵐ, m = 0, 1, …): ``(τ, row)``, or None. ``zero`` holds for each of ``rows`` how many of its leading
     coefficients are known to be 0 at τ = 0 (1 just crossed; 2 where the flow left a sliding surface, tangent to
     it): they are set to 0 and the factor τ taken out, so that its sign is the flow's, not round-off's. A boundary
     whose series vanishes (a surface the flow runs along) does not end the region. (Plain floats: a step has a few
     boundaries of a few tens of terms, where NumPy's per-call cost would dominate.)"""
     best = None
-    for j, row in enumerate(coefficients):
+    for j, known in zip(rows, zero):
         scale, p = 1.0, []
-        for a in row:
+        for a in coefficients[j]:
             p.append(a * scale)
             scale *= length
-        known = zero[j]
         if known:
             p[:known] = [0.0] * known
         lead = 0
